@@ -7,29 +7,33 @@ step h = analysis.macro_step_s, t_k = k h, 0 <= t_k <= duration_s.
 
 Strategies (the same pieces, wired differently):
 
-* ``quasi_static``: Hull + 4 MooringLine (``mode = 'quasi_static'``) + Waves(hull);
-* ``coupled``: Hull + 4 MooringLine (``'dynamic'``, ``use_water_inputs``) + Waves(hull) + Waves(lines);
+* ``quasi_static``: Hull + 4 MooringLine (``mode = 'quasi_static'``) + Waves;
+* ``coupled``: Hull + 4 MooringLine (``'dynamic'``, ``use_water_inputs``) + Waves;
 * ``decoupled``: Playback of the fairlead positions of a quasi-static run (``motion``, run first when
-  not given) + 4 dynamic MooringLine + Waves(lines); nothing goes back to a hull.
+  not given) + 4 dynamic MooringLine + Waves; nothing goes back to a hull.
+
+:func:`plan_analysis` gives an analysis as data (the FMU instances with their parameters, the
+connections and the group order); :func:`run_analysis` runs a plan in :class:`.master.Master`
+with FMPy, and ``moorcosim export`` writes the same plan for other hosts.
 
 Call order per macro step t_k -> t_{k+1} (groups, Gauss-Seidel): [hull or motion], [line1..line4],
-[waves_hull, waves_lines].
+[waves].
 
 * hull <- lines: ``line{j}.fairlead_f{x,y,z} -> hull.fairlead{j}_f{x,y,z}`` (value: the forces at t_k);
-  hull <- waves_hull, point for point i = 1..40: ``velocity_{x,y,z}[i] -> water_v{x,y,z}[i]``,
-  ``acceleration_* -> water_a*``, ``dynamic_pressure[i] -> water_pressure[i]``,
+  hull <- waves, point for point i = 1..P (P = 40 hull water points): ``velocity_{x,y,z}[i] ->
+  water_v{x,y,z}[i]``, ``acceleration_* -> water_a*``, ``dynamic_pressure[i] -> water_pressure[i]``,
   ``elevation[i] -> water_elevation[i]`` (the water at t_k at the hull's points of t_k).
 * lines <- hull (or motion): dynamic lines ``fairlead{j}_{x,y,z} -> fairlead_{x,y,z}`` *previous*
   (x_k) and *secant* into ``fairlead_v{x,y,z}`` ((x_{k+1} - x_k) / h), so each line moves on the chord
   from x_k to x_{k+1} over the step; a quasi-static line is direct feedthrough, so it takes the
   *value* x_{k+1} and its force is the catenary's at t_{k+1}, what the hull needs next (with
-  *previous* it would lag one step). Lines <- waves_lines: ``velocity_*[m] -> water_v*[i]``,
-  ``acceleration_*[m] -> water_a*[i]`` with m = (j - 1) K + i for the K = 4 water nodes of line j.
-* waves_hull <- hull: ``water_point_{x,y,z}[i] -> query_{x,y,z}[i]``; waves_lines <- lines:
+  *previous* it would lag one step). Lines <- waves: ``velocity_*[m] -> water_v*[i]``,
+  ``acceleration_*[m] -> water_a*[i]`` with m = P + (j - 1) K + i for the K = 4 water nodes of
+  line j (P = 0 without a hull).
+* waves <- hull: ``water_point_{x,y,z}[i] -> query_{x,y,z}[i]``; waves <- lines:
   ``line{j}.water_node_{x,y,z}[i] -> query_{x,y,z}[m]`` (value: the new positions, then the waves
-  step to t_{k+1}). Two Waves FMUs with the same parameters (so the same sea): one fills its 40
-  query points with the hull's 40 water points, the other serves the 16 line nodes (its other
-  query points idle at the default z = -1 m).
+  step to t_{k+1}). One Waves.fmu serves hull and lines (its ``active_points`` = P + 4 K: the
+  points beyond are not evaluated).
 
 Start: hull ``initial_*`` = equilibrium offsets (rates 0); lines' fairlead start values = the
 equilibrium fairleads (dynamic lines start in their static shape there, with their own current).
@@ -37,7 +41,8 @@ equilibrium fairleads (dynamic lines start in their static shape there, with the
 from __future__ import annotations
 
 import csv
-from dataclasses import dataclass
+import time
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
@@ -47,7 +52,7 @@ from .fmu_hosts import FmpyHost, FmuStepError
 from .master import Connection, Master, Playback
 from .system_file import Case, System, line_fmu_parameters, waves_fmu_parameters
 
-__all__ = ["ANALYSES", "Results", "Strategy", "run_analysis", "connections"]
+__all__ = ["ANALYSES", "AnalysisPlan", "Instance", "Results", "Strategy", "connections", "plan_analysis", "run_analysis", "run_plan"]
 
 AXES = "xyz"
 #: Waves.fmu output -> Hull.fmu water input stem, point for point
@@ -94,11 +99,13 @@ class Results:
     stopped_at_s: float | None = None
     #: why it stopped ("KeyboardInterrupt" or the FmuStepError's message); None when completed
     stop_reason: str | None = None
+    #: wall-clock time in s of the time loop ("total") and of each simulator in it (Master.wall_s)
+    wall_s: dict = field(default_factory=dict)
 
 
-def _indexed(host, stem: str) -> int:
-    """How many ``stem[i]`` variables the FMU has (i = 1..n)."""
-    return sum(1 for name in host.variables if name.startswith(stem + "["))
+def _indexed(model_description, stem: str) -> int:
+    """How many ``stem[i]`` variables an FMU has (i = 1..n)."""
+    return sum(1 for v in model_description.modelVariables if v.name.startswith(stem + "["))
 
 
 def connections(n_lines: int, strategy: Strategy, hull_points: int, line_nodes: int) -> list[Connection]:
@@ -113,20 +120,105 @@ def connections(n_lines: int, strategy: Strategy, hull_points: int, line_nodes: 
             out += [Connection(line, f"fairlead_f{a}", "hull", f"fairlead{j}_f{a}") for a in AXES]
         if strategy.line_mode == "dynamic":
             for i in range(1, line_nodes + 1):
-                m = (j - 1) * line_nodes + i
-                out += [Connection(line, f"water_node_{a}[{i}]", "waves_lines", f"query_{a}[{m}]") for a in AXES]
-                out += [Connection("waves_lines", f"{w}[{m}]", line, f"{t}[{i}]") for w, t in WAVES_TO_LINE]
+                m = hull_points + (j - 1) * line_nodes + i
+                out += [Connection(line, f"water_node_{a}[{i}]", "waves", f"query_{a}[{m}]") for a in AXES]
+                out += [Connection("waves", f"{w}[{m}]", line, f"{t}[{i}]") for w, t in WAVES_TO_LINE]
     if strategy.hull:
         for i in range(1, hull_points + 1):
-            out += [Connection("hull", f"water_point_{a}[{i}]", "waves_hull", f"query_{a}[{i}]") for a in AXES]
-            out += [Connection("waves_hull", f"{w}[{i}]", "hull", f"{t}[{i}]") for w, t in WAVES_TO_HULL]
+            out += [Connection("hull", f"water_point_{a}[{i}]", "waves", f"query_{a}[{i}]") for a in AXES]
+            out += [Connection("waves", f"{w}[{i}]", "hull", f"{t}[{i}]") for w, t in WAVES_TO_HULL]
     return out
+
+
+@dataclass(frozen=True)
+class Instance:
+    """One FMU instance of a plan: its name, the FMU file name in the FMU folder and its
+    parameters and start values (FMI variable name -> value)."""
+
+    name: str
+    fmu: str
+    parameters: dict
+
+
+@dataclass(frozen=True)
+class AnalysisPlan:
+    """An analysis as data: FMU ``instances`` (the motion Playback of a de-coupled run is not one:
+    ``motion`` holds the record), ``connections`` between them (:class:`.master.Connection`),
+    ``groups`` (the master's stepping order), the macro step h in s and the number of steps, and
+    the equilibrium the run starts from."""
+
+    analysis: str
+    case: str
+    strategy: Strategy
+    equilibrium: Equilibrium
+    instances: tuple
+    connections: tuple
+    groups: tuple
+    macro_step_s: float
+    steps: int
+    motion: Results | None = None
+
+    @property
+    def line_names(self) -> list[str]:
+        return [i.name for i in self.instances if i.name.startswith("line")]
+
+
+def plan_analysis(system: System, case: str | Case, analysis: str, duration_s: float, fmu_dir, *,
+                  motion: Results | None = None, line_mode: str | None = None) -> AnalysisPlan:
+    """The instances, connections and group order of ``analysis`` (``quasi_static``, ``decoupled``,
+    ``coupled``) of ``case`` for ``duration_s`` (s), for the FMUs in ``fmu_dir`` (their model
+    descriptions give the numbers of hull water points and line water nodes). ``motion`` and
+    ``line_mode``: as for :func:`run_analysis` (a de-coupled plan needs ``motion``)."""
+    from fmpy import read_model_description
+
+    if analysis not in ANALYSES:
+        raise ValueError(f"analysis = {analysis!r} is out of range: must be one of {', '.join(ANALYSES)}")
+    c = system.case(case)
+    strategy = ANALYSES[analysis]
+    if line_mode is not None:
+        strategy = Strategy(strategy.hull, line_mode)
+    h = system.analysis.macro_step_s
+    steps = int(round(duration_s / h))
+    if steps < 1:
+        raise ValueError(f"duration_s = {duration_s:g} s is out of range: must be >= the macro step {h:g} s")
+    dynamic = strategy.line_mode == "dynamic"
+    if not strategy.hull:
+        if motion is None:
+            raise ValueError("a de-coupled plan needs the motion record of a quasi-static run")
+        if abs(motion.time_s[1] - motion.time_s[0] - h) > 1e-9 * h or len(motion.time_s) < steps + 1:
+            raise ValueError(f"the motion record must have the macro step {h:g} s and {steps + 1} samples")
+        equilibrium = motion.equilibrium  # the de-coupled lines start where the imposed motion starts
+    else:  # dynamic lines start at rest in their own static shape, drag of the current included
+        equilibrium = solve_equilibrium(system, c, line_model="finite_elements" if dynamic else "catenary")
+    fmu_dir = Path(fmu_dir)
+    hull_points = _indexed(read_model_description(str(fmu_dir / "Hull.fmu")), "water_point_x") if strategy.hull else 0
+    line_nodes = _indexed(read_model_description(str(fmu_dir / "MooringLine.fmu")), "water_node_x") if dynamic else 0
+    n_lines = len(system.layout.lines)
+    query_points = _indexed(read_model_description(str(fmu_dir / "Waves.fmu")), "query_x")
+    needed = hull_points + n_lines * line_nodes
+    if needed > query_points:
+        raise ValueError(f"Waves.fmu in {fmu_dir} has {query_points} query points; this analysis needs {needed} "
+                         f"(hull {hull_points} + {n_lines} lines x {line_nodes}): rebuild it with "
+                         f"`moorcosim build-fmus --waves-points {needed}`")
+    instances = []
+    if strategy.hull:
+        instances.append(Instance("hull", "Hull.fmu", hull_fmu_parameters(system, c, equilibrium)))
+    for line in system.layout.lines:
+        parameters = line_fmu_parameters(system, c, line.number, strategy.line_mode, use_water_inputs=dynamic)
+        parameters.update(zip(("fairlead_x", "fairlead_y", "fairlead_z"), equilibrium.fairleads_m[line.number - 1]))
+        instances.append(Instance(f"line{line.number}", "MooringLine.fmu", parameters))
+    instances.append(Instance("waves", "Waves.fmu", {**waves_fmu_parameters(system, c), "active_points": needed}))
+    lines = [f"line{j}" for j in range(1, n_lines + 1)]
+    groups = (("hull" if strategy.hull else "motion",), tuple(lines), ("waves",))
+    return AnalysisPlan(analysis, c.name, strategy, equilibrium, tuple(instances),
+                        tuple(connections(n_lines, strategy, hull_points, line_nodes)), groups, h, steps,
+                        None if strategy.hull else motion)
 
 
 def run_analysis(system: System, case: str | Case, analysis: str, duration_s: float, fmu_dir, out=None, *,
                  motion: Results | None = None, line_mode: str | None = None, progress=None) -> Results:
     """Run ``analysis`` (``quasi_static``, ``decoupled``, ``coupled``) of ``case`` for ``duration_s`` (s)
-    with the FMUs in ``fmu_dir``; macro step, line step and elements from ``system.analysis``.
+    with the FMUs in ``fmu_dir`` in FMPy; macro step, line step and elements from ``system.analysis``.
 
     ``motion``: for ``decoupled``, the quasi-static run whose fairlead positions are imposed (run
     here when None; its macro step must be the system's, and it must last at least duration_s).
@@ -139,93 +231,71 @@ def run_analysis(system: System, case: str | Case, analysis: str, duration_s: fl
     are returned with ``completed = False``, ``stopped_at_s`` (time of the last sample) and
     ``stop_reason``. Before the first sample (during initialization) they propagate.
     """
-    if analysis not in ANALYSES:
-        raise ValueError(f"analysis = {analysis!r} is out of range: must be one of {', '.join(ANALYSES)}")
-    c = system.case(case)
-    strategy = ANALYSES[analysis]
-    if line_mode is not None:
-        strategy = Strategy(strategy.hull, line_mode)
-    h = system.analysis.macro_step_s
-    steps = int(round(duration_s / h))
-    if steps < 1:
-        raise ValueError(f"duration_s = {duration_s:g} s is out of range: must be >= the macro step {h:g} s")
-    if not strategy.hull and motion is None:
-        motion = run_analysis(system, c, "quasi_static", duration_s, fmu_dir)
-    if motion is not None and not strategy.hull:
-        equilibrium = motion.equilibrium  # the de-coupled lines start where the imposed motion starts
-    else:  # dynamic lines start at rest in their own static shape, drag of the current included
-        equilibrium = solve_equilibrium(system, c, line_model="finite_elements" if strategy.line_mode == "dynamic"
-                                        else "catenary")
+    if analysis in ANALYSES and not ANALYSES[analysis].hull and motion is None:
+        motion = run_analysis(system, case, "quasi_static", duration_s, fmu_dir)
+    plan = plan_analysis(system, case, analysis, duration_s, fmu_dir, motion=motion, line_mode=line_mode)
     fmu_dir = Path(fmu_dir)
-    n_lines = len(system.layout.lines)
-    dynamic = strategy.line_mode == "dynamic"
     sims = {}
     try:
-        if strategy.hull:
-            sims["hull"] = FmpyHost(fmu_dir / "Hull.fmu", hull_fmu_parameters(system, c, equilibrium),
-                                    instance_name="hull")
-            sims["waves_hull"] = FmpyHost(fmu_dir / "Waves.fmu", waves_fmu_parameters(system, c),
-                                          instance_name="waves_hull")
-        else:
-            if abs(motion.time_s[1] - motion.time_s[0] - h) > 1e-9 * h or len(motion.time_s) < steps + 1:
-                raise ValueError(f"the motion record must have the macro step {h:g} s and {steps + 1} samples")
-            names = [f"fairlead{j}_{a}" for j in range(1, n_lines + 1) for a in AXES]
-            sims["motion"] = Playback(names, ["m"] * len(names), motion.fairlead_m[:steps + 1].reshape(steps + 1, -1))
-        for line in system.layout.lines:
-            parameters = line_fmu_parameters(system, c, line.number, strategy.line_mode, use_water_inputs=dynamic)
-            parameters.update(zip(("fairlead_x", "fairlead_y", "fairlead_z"), equilibrium.fairleads_m[line.number - 1]))
-            sims[f"line{line.number}"] = FmpyHost(fmu_dir / "MooringLine.fmu", parameters,
-                                                  instance_name=f"line{line.number}")
-        if dynamic:
-            sims["waves_lines"] = FmpyHost(fmu_dir / "Waves.fmu", waves_fmu_parameters(system, c),
-                                           instance_name="waves_lines")
-        hull_points = _indexed(sims["hull"], "water_point_x") if strategy.hull else 0
-        line_nodes = _indexed(sims["line1"], "water_node_x") if dynamic else 0
-        if dynamic and n_lines * line_nodes > _indexed(sims["waves_lines"], "query_x"):
-            raise ValueError(f"Waves.fmu has fewer query points than the {n_lines * line_nodes} line water nodes")
-        lines = [f"line{j}" for j in range(1, n_lines + 1)]
-        groups = [["hull" if strategy.hull else "motion"], lines]
-        groups += [[w for w in ("waves_hull", "waves_lines") if w in sims]]
-        master = Master(sims, connections(n_lines, strategy, hull_points, line_nodes), h, groups)
-        master.initialize()
-        tension_refs = [sims[name].real_references(["fairlead_tension"]) for name in lines]
-        if strategy.hull:
-            hull_refs = sims["hull"].real_references(
-                ["surge", "heave", "pitch"] + [f"fairlead{j}_{a}" for j in range(1, n_lines + 1) for a in AXES])
-        hull_record = np.zeros((steps + 1, 3 + 3 * n_lines))
-        tensions = np.zeros((steps + 1, n_lines))
-        recorded, stop_reason = 0, None
-        try:
-            for k in range(steps + 1):
-                if k:
-                    master.step()
-                tensions[k] = [sims[name].get_real_vr(refs)[0] for name, refs in zip(lines, tension_refs)]
-                if strategy.hull:
-                    hull_record[k] = sims["hull"].get_real_vr(hull_refs)
-                recorded = k + 1
-                if progress is not None:
-                    progress(k, steps)
-        except (KeyboardInterrupt, FmuStepError) as error:
-            if recorded == 0:
-                raise
-            stop_reason = type(error).__name__ + (f": {error}" if str(error) else "")
+        for instance in plan.instances:
+            sims[instance.name] = FmpyHost(fmu_dir / instance.fmu, instance.parameters, instance_name=instance.name)
+        results = run_plan(plan, sims, progress)
     finally:
         for sim in sims.values():
             sim.close()
+    if out is not None:
+        write_results(Path(out) / f"{analysis}_{plan.case}.csv", results)
+    return results
+
+
+def run_plan(plan: AnalysisPlan, sims: dict, progress=None) -> Results:
+    """Run ``plan`` in :class:`.master.Master` with its instances already made in ``sims`` (name ->
+    host, e.g. :class:`.fmu_hosts.FmpyHost`; a de-coupled plan's motion Playback is added here) and
+    record the samples (see :func:`run_analysis` for ``progress`` and stopping part-way)."""
+    steps, strategy = plan.steps, plan.strategy
+    lines = plan.line_names
+    n_lines = len(lines)
+    if not strategy.hull:
+        names = [f"fairlead{j}_{a}" for j in range(1, n_lines + 1) for a in AXES]
+        sims["motion"] = Playback(names, ["m"] * len(names),
+                                  plan.motion.fairlead_m[:steps + 1].reshape(steps + 1, -1))
+    master = Master(sims, plan.connections, plan.macro_step_s, plan.groups)
+    master.initialize()
+    tension_refs = [sims[name].real_references(["fairlead_tension"]) for name in lines]
+    if strategy.hull:
+        hull_refs = sims["hull"].real_references(
+            ["surge", "heave", "pitch"] + [f"fairlead{j}_{a}" for j in range(1, n_lines + 1) for a in AXES])
+    hull_record = np.zeros((steps + 1, 3 + 3 * n_lines))
+    tensions = np.zeros((steps + 1, n_lines))
+    recorded, stop_reason = 0, None
+    loop_start = time.perf_counter()
+    try:
+        for k in range(steps + 1):
+            if k:
+                master.step()
+            tensions[k] = [sims[name].get_real_vr(refs)[0] for name, refs in zip(lines, tension_refs)]
+            if strategy.hull:
+                hull_record[k] = sims["hull"].get_real_vr(hull_refs)
+            recorded = k + 1
+            if progress is not None:
+                progress(k, steps)
+    except (KeyboardInterrupt, FmuStepError) as error:
+        if recorded == 0:
+            raise
+        stop_reason = type(error).__name__ + (f": {error}" if str(error) else "")
+    wall_s = dict(master.wall_s, total=time.perf_counter() - loop_start)
     n = recorded
-    time_s = h * np.arange(n)
+    time_s = plan.macro_step_s * np.arange(n)
     if strategy.hull:
         surge, heave, pitch = hull_record[:n, :3].T
         fairleads = hull_record[:n, 3:].reshape(n, n_lines, 3)
     else:
+        motion = plan.motion
         surge, heave, pitch = motion.surge_m[:n], motion.heave_m[:n], motion.pitch_rad[:n]
         fairleads = motion.fairlead_m[:n]
     completed = stop_reason is None
-    results = Results(analysis, c.name, equilibrium, time_s, surge, heave, pitch, tensions[:n], fairleads,
-                      completed, None if completed else float(time_s[-1]), stop_reason)
-    if out is not None:
-        write_results(Path(out) / f"{analysis}_{c.name}.csv", results)
-    return results
+    return Results(plan.analysis, plan.case, plan.equilibrium, time_s, surge, heave, pitch, tensions[:n], fairleads,
+                   completed, None if completed else float(time_s[-1]), stop_reason, wall_s)
 
 
 def write_results(path: Path, results: Results) -> Path:

@@ -15,6 +15,9 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import moorcosim.fmus
+from moorcosim.fmus.hull.interface import DEFAULT_STRIPS
+from moorcosim.fmus.mooring_line.interface import DEFAULT_WATER_NODES
+from moorcosim.fmus.waves.interface import DEFAULT_POINTS
 
 PHYSICS_PACKAGE = Path(moorcosim.fmus.__file__).parent
 
@@ -29,15 +32,14 @@ class FmuRecipe:
     options: dict  # FMI capability flags for pythonfmu's builder
 
 
-def recipes(waves_points: int, line_water_nodes: int, line_node_outputs: int) -> list[FmuRecipe]:
+def recipes(waves_points: int, line_water_nodes: int, line_node_outputs: int, hull_strips: int) -> list[FmuRecipe]:
     """The FMUs that exist so far."""
     return [
         FmuRecipe("Waves", PHYSICS_PACKAGE / "waves" / "waves_slave.py", {"n_points": waves_points}, {}),
         FmuRecipe("MooringLine", PHYSICS_PACKAGE / "mooring_line" / "mooring_line_slave.py",
                   {"water_nodes": line_water_nodes, "node_outputs": line_node_outputs},
                   {"canGetAndSetFMUstate": True}),
-        # the hull's water points (keel plus strips) fill one Waves.fmu: n_strips = waves_points - 1
-        FmuRecipe("Hull", PHYSICS_PACKAGE / "hull" / "hull_slave.py", {"n_strips": max(1, waves_points - 1)},
+        FmuRecipe("Hull", PHYSICS_PACKAGE / "hull" / "hull_slave.py", {"n_strips": hull_strips},
                   {"canGetAndSetFMUstate": True}),
     ]
 
@@ -49,13 +51,15 @@ def _stage_package(staging: Path) -> Path:
     return target.parent
 
 
-def build_fmus(out_dir: str | Path, waves_points: int = 40, line_water_nodes: int = 4,
-               line_node_outputs: int = 0) -> list[Path]:
+def build_fmus(out_dir: str | Path, waves_points: int = DEFAULT_POINTS, line_water_nodes: int = DEFAULT_WATER_NODES,
+               line_node_outputs: int = 0, hull_strips: int = DEFAULT_STRIPS) -> list[Path]:
     """Build every FMU into ``out_dir``; return the paths of the ``.fmu`` files.
 
-    ``waves_points``: query points of Waves.fmu; ``line_water_nodes``: top nodes of
-    MooringLine.fmu that take water kinematics; ``line_node_outputs``: 0, or the number of
-    node-position outputs of MooringLine.fmu (then it must equal n_elements + 1 at run time).
+    ``waves_points``: query points of Waves.fmu (default 56: the hull's 40 water points and 4 water
+    nodes on each of 4 lines, so one Waves.fmu serves the coupled spar); ``line_water_nodes``: top
+    nodes of MooringLine.fmu that take water kinematics; ``line_node_outputs``: 0, or the number of
+    node-position outputs of MooringLine.fmu (then it must equal n_elements + 1 at run time);
+    ``hull_strips``: Morison strips of Hull.fmu (it has hull_strips + 1 water points).
     """
     from pythonfmu import FmuBuilder
 
@@ -66,7 +70,7 @@ def build_fmus(out_dir: str | Path, waves_points: int = 40, line_water_nodes: in
                            "`moorcosim build-fmus`")
 
     for name, value, low in (("waves_points", waves_points, 1), ("line_water_nodes", line_water_nodes, 0),
-                             ("line_node_outputs", line_node_outputs, 0)):
+                             ("line_node_outputs", line_node_outputs, 0), ("hull_strips", hull_strips, 1)):
         if not isinstance(value, int) or value < low:
             raise ValueError(f"{name} = {value!r} is out of range: must be a whole number >= {low}")
     out_dir = Path(out_dir)
@@ -76,7 +80,7 @@ def build_fmus(out_dir: str | Path, waves_points: int = 40, line_water_nodes: in
     try:
         with tempfile.TemporaryDirectory(prefix="moorcosim_build_") as tmp:
             package = _stage_package(Path(tmp))
-            for recipe in recipes(waves_points, line_water_nodes, line_node_outputs):
+            for recipe in recipes(waves_points, line_water_nodes, line_node_outputs, hull_strips):
                 # a slave module imported by a running FMU (from its extracted resources) would be
                 # found by name instead of the package's own: forget it so the builder reads ours
                 sys.modules.pop(recipe.slave.stem, None)

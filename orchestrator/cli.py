@@ -9,7 +9,7 @@ def _build_fmus(args) -> int:
     from .build import build_fmus
 
     for path in build_fmus(args.out, waves_points=args.waves_points, line_water_nodes=args.line_water_nodes,
-                           line_node_outputs=args.line_node_outputs):
+                           line_node_outputs=args.line_node_outputs, hull_strips=args.hull_strips):
         print(path)
     return 0
 
@@ -103,7 +103,9 @@ def parser() -> argparse.ArgumentParser:
 
     b = sub.add_parser("build-fmus", help="build every FMU into a folder")
     b.add_argument("--out", required=True, help="folder for the .fmu files")
-    b.add_argument("--waves-points", type=int, default=40, help="query points of Waves.fmu (default 40)")
+    b.add_argument("--waves-points", type=int, default=56,
+                   help="query points of Waves.fmu (default 56: the hull's 40 and 4 per line for 4 lines)")
+    b.add_argument("--hull-strips", type=int, default=39, help="Morison strips of Hull.fmu (default 39)")
     b.add_argument("--line-water-nodes", type=int, default=4,
                    help="top nodes of MooringLine.fmu that take water kinematics (default 4)")
     b.add_argument("--line-node-outputs", type=int, default=0,

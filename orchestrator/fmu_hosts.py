@@ -97,6 +97,11 @@ class FmpyHost(_Host):
         for name, value in (parameters or {}).items():
             self._set_any(name, value)
         self.fmu.exitInitializationMode()
+        # the library's own ctypes functions for the calls of the time loop: FMPy's wrappers add
+        # about 5 us of Python per call (argument logging hooks), ~50 calls per coupled macro step
+        dll = self.fmu.dll
+        self._get_real, self._set_real, self._do_step = dll.fmi2GetReal, dll.fmi2SetReal, dll.fmi2DoStep
+        self._component = self.fmu.component
 
     @property
     def time_s(self) -> float:
@@ -117,11 +122,15 @@ class FmpyHost(_Host):
         if values.shape != (len(c_refs),):
             raise ValueError(f"{values.shape[0] if values.ndim else 1} values for {len(c_refs)} references")
         ctypes.memmove(c_values, values.ctypes.data, values.nbytes)
-        self.fmu.fmi2SetReal(self.fmu.component, c_refs, len(c_refs), c_values)
+        status = self._set_real(self._component, c_refs, len(c_refs), c_values)
+        if status > 1:
+            raise FMICallException(function="fmi2SetReal", status=status)
 
     def get_real_vr(self, refs) -> np.ndarray:
         c_refs, c_values = (refs if isinstance(refs, ValueRefs) else ValueRefs(refs)).buffers()
-        self.fmu.fmi2GetReal(self.fmu.component, c_refs, len(c_refs), c_values)
+        status = self._get_real(self._component, c_refs, len(c_refs), c_values)
+        if status > 1:
+            raise FMICallException(function="fmi2GetReal", status=status)
         return np.frombuffer(c_values, dtype=float).copy()
 
     def step(self, step_s: float) -> None:
@@ -129,10 +138,7 @@ class FmpyHost(_Host):
             self.step_s = float(step_s)
         elif step_s != self.step_s:
             raise ValueError(f"step_s = {step_s} s differs from this host's fixed step {self.step_s} s")
-        try:
-            status = self.fmu.fmi2DoStep(self.fmu.component, self.time_s, self.step_s, True)
-        except FMICallException as error:  # FMPy raises on any status above fmi2Warning
-            status = error.status
+        status = self._do_step(self._component, self.time_s, self.step_s, 1)
         if status > 1:
             raise FmuStepError(f"{self.model_description.modelName}: fmi2DoStep at t = {self.time_s:.6g} s "
                                f"returned status {status} (2 discard, 3 error, 4 fatal)")

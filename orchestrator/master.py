@@ -13,6 +13,9 @@ Interface (libcosim-like, tested with mock simulators in ``tests/test_master.py`
 * ``step()``: one macro step from t_k = start + k h to t_{k+1} (see below); time is the integer
   step count k, so no rounding accumulates over a long run.
 * ``terminate()``: closes every simulator.
+* ``wall_s``: wall-clock time in s spent in each simulator so far (by name): its ``step`` calls,
+  the reads of its outputs (where a lazily evaluated FMU does its work) and the writes of its
+  inputs; the master's own bookkeeping is the rest of a run's time.
 
 Call and exchange order of ``step()`` (Gauss-Seidel by groups): for each group in ``groups``:
 set the inputs of its simulators from their sources' current outputs, then step each of its
@@ -30,6 +33,7 @@ previous) / h, the velocity of a position output over the last macro step. At
 """
 from __future__ import annotations
 
+import time
 from dataclasses import dataclass
 from typing import Protocol, Sequence
 
@@ -84,6 +88,7 @@ class Master:
         self.start_time_s = float(start_time_s)
         self.steps = 0
         self._plan = None
+        self.wall_s = {name: 0.0 for name in simulators}
 
     @property
     def time_s(self) -> float:
@@ -113,19 +118,28 @@ class Master:
                 (source,
                  self.simulators[source].real_references([c.source_variable for c in cs]),
                  self.simulators[target].real_references([c.target_variable for c in cs]),
-                 np.array([MODES.index(c.mode) for c in cs]))
+                 None if all(c.mode == "value" for c in cs) else np.array([MODES.index(c.mode) for c in cs]))
                 for source, cs in by_source.items()]
         self._plan = plan
         self._previous: dict = {}
 
     def _exchange(self, target: str) -> None:
+        wall = self.wall_s
         for source, source_refs, target_refs, modes in self._plan[target]:
+            t0 = time.perf_counter()
             current = self.simulators[source].get_real_vr(source_refs)
-            previous = self._previous.get((source, target), current)
-            values = np.where(modes == 0, current,
-                              np.where(modes == 1, previous, (current - previous) / self.macro_step_s))
-            self._previous[(source, target)] = current
+            t1 = time.perf_counter()
+            wall[source] += t1 - t0
+            if modes is None:  # every connection of this pair is "value"
+                values = current
+            else:
+                previous = self._previous.get((source, target), current)
+                values = np.where(modes == 0, current,
+                                  np.where(modes == 1, previous, (current - previous) / self.macro_step_s))
+                self._previous[(source, target)] = current
+            t2 = time.perf_counter()
             self.simulators[target].set_real_vr(target_refs, values)
+            wall[target] += time.perf_counter() - t2
 
     def initialize(self) -> None:
         """Give every input its source's value at the start time (secant inputs get 0).
@@ -150,7 +164,9 @@ class Master:
             for name in group:
                 self._exchange(name)
             for name in group:
+                t0 = time.perf_counter()
                 self.simulators[name].step(self.macro_step_s)
+                self.wall_s[name] += time.perf_counter() - t0
         self.steps += 1
 
     def terminate(self) -> None:

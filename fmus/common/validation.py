@@ -42,6 +42,10 @@ def _first_bad(name: str, values: np.ndarray, bad: np.ndarray) -> tuple[str, obj
 
 def check_finite(name: str, value, unit: str = ""):
     """Return ``value`` (scalar or array) if every element is finite, else raise InputError."""
+    if type(value) is float:  # fast path for the common scalar (called in time loops)
+        if math.isfinite(value):
+            return value
+        raise InputError(name, value, "must be a finite number", unit, None)
     values = np.asarray(value, dtype=float)
     bad = ~np.isfinite(values)
     if np.any(bad):
@@ -64,6 +68,10 @@ def check_range(
 
     Works element-wise on arrays and names the first offending element.
     """
+    if type(value) is float and math.isfinite(value):  # fast path for the common scalar
+        if ((low is None or (value >= low if low_inclusive else value > low))
+                and (high is None or (value <= high if high_inclusive else value < high))):
+            return value
     check_finite(name, value, unit)
     values = np.asarray(value, dtype=float)
     bad = np.zeros(values.shape, dtype=bool)

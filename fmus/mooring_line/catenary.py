@@ -66,6 +66,7 @@ import math
 from dataclasses import dataclass, field
 
 import numpy as np
+from numba import njit
 from scipy.optimize import brentq
 
 from moorcosim.fmus.common.validation import InputError, check_finite, check_integer, check_positive, check_range
@@ -93,30 +94,29 @@ REGIME_SLACK = "slack"              # H = 0: vertical hanging part, excess lengt
 # ----------------------------------------------------------------------------------------------
 # closure equations
 # ----------------------------------------------------------------------------------------------
+@njit(cache=True)
 def _asinh_diff(b, d):
-    """asinh(b + d) - asinh(b) for b >= 0, d >= 0, without cancellation (arrays or floats).
+    """asinh(b + d) - asinh(b) for b >= 0, d >= 0, without cancellation (scalars).
 
     With a = b + d: asinh(a) - asinh(b) = asinh(d (a + b) / (a sqrt(1 + b^2) + b sqrt(1 + a^2))).
     The difference d = w s / H is passed exactly rather than formed from two large numbers.
     """
-    b = np.asarray(b, dtype=float)
-    d = np.asarray(d, dtype=float)
     a = b + d
-    den = a * np.hypot(1.0, b) + b * np.hypot(1.0, a)
-    num = d * (a + b)
-    return np.arcsinh(np.divide(num, den, out=np.zeros(np.broadcast(b, d).shape), where=den > 0.0))
+    den = a * math.hypot(1.0, b) + b * math.hypot(1.0, a)
+    return math.asinh(d * (a + b) / den) if den > 0.0 else 0.0
 
 
+@njit(cache=True)
 def _hypot_diff(b, d):
     """sqrt(1 + (b + d)^2) - sqrt(1 + b^2) = d (2 b + d) / (sqrt(1 + (b+d)^2) + sqrt(1 + b^2)), no cancellation."""
-    b = np.asarray(b, dtype=float)
-    d = np.asarray(d, dtype=float)
     a = b + d
-    return d * (a + b) / (np.hypot(1.0, a) + np.hypot(1.0, b))
+    return d * (a + b) / (math.hypot(1.0, a) + math.hypot(1.0, b))
 
 
+@njit(cache=True)
 def _closure(h, v, length, ea, w, cb):
-    """Spans (X, Z) [m] and flexibility J = d(X, Z)/d(H, V) [m/N] (2x2) for H > 0, V > 0 [N].
+    """Spans (X, Z) [m] and flexibility J = d(X, Z)/d(H, V) [m/N] for H > 0, V > 0 [N], returned
+    flat as (X, Z, J_XH, J_XV, J_ZH, J_ZV) (compiled).
 
     Equations in the module docstring (Jonkman 2007, ch. 4). J is symmetric without friction
     (J_XV = J_ZH: the line is conservative); friction adds C_B L_B / EA (or H/(w EA)) to J_XV.
@@ -127,9 +127,9 @@ def _closure(h, v, length, ea, w, cb):
     if v >= wl:  # fully suspended, anchor lifted by V_A = V - wL >= 0
         b = (v - wl) / h
         qb = math.hypot(1.0, b)
-        das = float(_asinh_diff(b, wl / h))
+        das = _asinh_diff(b, wl / h)
         x = h / w * das + h * length / ea
-        z = h / w * float(_hypot_diff(b, wl / h)) + (v * length - 0.5 * w * length**2) / ea
+        z = h / w * _hypot_diff(b, wl / h) + (v * length - 0.5 * w * length**2) / ea
         j_xv = (1.0 / qa - 1.0 / qb) / w
         j_xh = (das - (a / qa - b / qb)) / w + length / ea
         j_zv = (a / qa - b / qb) / w + length / ea
@@ -150,7 +150,7 @@ def _closure(h, v, length, ea, w, cb):
                 x += -h * lb / ea + h * h / (2.0 * cb * w * ea)
                 j_xh += -lb / ea + h / (cb * w * ea)
                 j_xv += h / (w * ea)
-    return x, z, np.array([[j_xh, j_xv], [j_zh, j_zv]])
+    return x, z, j_xh, j_xv, j_zh, j_zv
 
 
 def _hanging_length(z, ea, w):
@@ -172,52 +172,57 @@ def _initial_guess(x, z, length, w):
     return h, max(v, 1e-12 * w * length)
 
 
+@njit(cache=True)
+def _solve_2x2(j_xh, j_xv, j_zh, j_zv, r_x, r_z):
+    """(dH, dV) with J (dH, dV) = -(r_x, r_z), by Cramer's rule; NaNs when J is singular."""
+    det = j_xh * j_zv - j_xv * j_zh
+    if det == 0.0 or not math.isfinite(det):
+        return math.nan, math.nan
+    return (-r_x * j_zv + j_xv * r_z) / det, (j_zh * r_x - j_xh * r_z) / det
+
+
+@njit(cache=True)
 def _newton(x_t, z_t, length, ea, w, cb, h, v, tol):
-    """Damped, bounded Newton on the closure equations from (h, v); returns (H, V) or None."""
-    xs, zs, jac = _closure(h, v, length, ea, w, cb)
-    res = np.array([xs - x_t, zs - z_t])
-    norm = float(np.max(np.abs(res)))
+    """Damped, bounded Newton on the closure equations from (h, v) (compiled); returns
+    (converged, H, V), then one polishing step kept only if it lowers the residual."""
+    x, z, j_xh, j_xv, j_zh, j_zv = _closure(h, v, length, ea, w, cb)
+    r_x, r_z = x - x_t, z - z_t
+    norm = max(abs(r_x), abs(r_z))
     for _ in range(_MAX_NEWTON_STEPS):
         if norm <= tol:
-            return _polish(x_t, z_t, length, ea, w, cb, h, v, jac, norm)
-        try:
-            dh, dv = np.linalg.solve(jac, -res)
-        except np.linalg.LinAlgError:
-            return None
+            break
+        dh, dv = _solve_2x2(j_xh, j_xv, j_zh, j_zv, r_x, r_z)
         if not (math.isfinite(dh) and math.isfinite(dv)):
-            return None
+            return False, h, v
         t = 1.0
         if h + dh < 0.1 * h:  # keep H > 0 and V > 0: at most a tenfold reduction per step
             t = min(t, 0.9 * h / -dh)
         if v + dv < 0.1 * v:
             t = min(t, 0.9 * v / -dv)
+        accepted = False
         for _ in range(_MAX_BACKTRACKS):
             hn, vn = h + t * dh, v + t * dv
-            xn, zn, jn = _closure(hn, vn, length, ea, w, cb)
-            rn = np.array([xn - x_t, zn - z_t])
-            nn = float(np.max(np.abs(rn)))
+            xn, zn, jn_xh, jn_xv, jn_zh, jn_zv = _closure(hn, vn, length, ea, w, cb)
+            rn_x, rn_z = xn - x_t, zn - z_t
+            nn = max(abs(rn_x), abs(rn_z))
             if math.isfinite(nn) and (nn < (1.0 - 1e-4 * t) * norm or nn <= tol):
+                accepted = True
                 break
             t *= 0.5
-        else:
-            return None
-        h, v, jac, res, norm = hn, vn, jn, rn, nn
-    return (h, v) if norm <= tol else None
-
-
-def _polish(x_t, z_t, length, ea, w, cb, h, v, jac, norm):
-    """One more full Newton step from a converged (h, v), kept only if it lowers the residual."""
-    try:
-        dh, dv = np.linalg.solve(jac, -np.array([_closure(h, v, length, ea, w, cb)[0] - x_t,
-                                                   _closure(h, v, length, ea, w, cb)[1] - z_t]))
-    except np.linalg.LinAlgError:
-        return h, v
+        if not accepted:
+            return False, h, v
+        h, v, norm = hn, vn, nn
+        r_x, r_z, j_xh, j_xv, j_zh, j_zv = rn_x, rn_z, jn_xh, jn_xv, jn_zh, jn_zv
+    if norm > tol:
+        return False, h, v
+    # polish: one more full step from the converged (h, v)
+    dh, dv = _solve_2x2(j_xh, j_xv, j_zh, j_zv, r_x, r_z)
     hn, vn = h + dh, v + dv
-    if not (hn > 0.0 and vn > 0.0):
-        return h, v
-    xn, zn, _ = _closure(hn, vn, length, ea, w, cb)
-    nn = max(abs(xn - x_t), abs(zn - z_t))
-    return (hn, vn) if nn < norm else (h, v)
+    if math.isfinite(dh) and math.isfinite(dv) and hn > 0.0 and vn > 0.0:
+        xn, zn, _, _, _, _ = _closure(hn, vn, length, ea, w, cb)
+        if max(abs(xn - x_t), abs(zn - z_t)) < norm:
+            return True, hn, vn
+    return True, h, v
 
 
 def _bracketed(x_t, z_t, length, ea, w, cb, tol):
@@ -257,6 +262,59 @@ def _bracketed(x_t, z_t, length, ea, w, cb, tol):
 # ----------------------------------------------------------------------------------------------
 # solution
 # ----------------------------------------------------------------------------------------------
+@njit(cache=True)
+def _state_kernel(s, h, v, lb, x_b, length, ea, w, cb, slack, anchor, e_h):
+    """Positions (n, 3), tangents (n, 3) and tension (n,) at the unstretched arc lengths s (n,)
+    (equations: CatenarySolution.state_at; compiled); e_h horizontal, e_z = (0, 0, 1)."""
+    n = s.shape[0]
+    xh, zz, th, tz, tension = np.zeros(n), np.zeros(n), np.zeros(n), np.zeros(n), np.zeros(n)
+    v0 = max(v - w * length, 0.0)
+    for i in range(n):
+        si = s[i]
+        if lb > 0.0 and si <= lb:  # grounded
+            if slack:
+                xh[i] = si * x_b / lb
+                th[i] = x_b / lb
+                continue
+            if cb > 0.0 and h < cb * w * lb:
+                # tension vanishes at s0 = L_B - H/(C_B w) > 0: T = C_B w (s - s0) beyond it
+                ds = max(si - (lb - h / (cb * w)), 0.0)
+                tg = cb * w * ds
+                stretch = cb * w * ds * ds / (2.0 * ea)
+            elif cb > 0.0:  # tension positive down to the anchor: T = H - C_B w (L_B - s)
+                tg = max(h - cb * w * (lb - si), 0.0)
+                stretch = (h * si - cb * w * (lb * si - 0.5 * si * si)) / ea
+            else:
+                tg = h
+                stretch = h * si / ea
+            xh[i] = si + stretch
+            th[i] = 1.0 + tg / ea
+            tension[i] = tg
+            continue
+        sigma = si - lb
+        vs = v0 + w * sigma
+        t_up = math.hypot(h, vs)
+        if h > 0.0:
+            b, d = v0 / h, w * sigma / h
+            xh[i] = x_b + h / w * _asinh_diff(b, d) + h * sigma / ea
+            zz[i] = h / w * _hypot_diff(b, d) + (v0 * sigma + 0.5 * w * sigma * sigma) / ea
+            th[i] = h * (1.0 / t_up + 1.0 / ea)
+            tz[i] = vs * (1.0 / t_up + 1.0 / ea)
+        else:  # vertical hanging part
+            xh[i] = x_b
+            zz[i] = sigma + (v0 * sigma + 0.5 * w * sigma * sigma) / ea
+            tz[i] = 1.0 + vs / ea
+        tension[i] = t_up
+    positions, tangents = np.empty((n, 3)), np.empty((n, 3))
+    for i in range(n):
+        for k in range(2):
+            positions[i, k] = anchor[k] + xh[i] * e_h[k]
+            tangents[i, k] = th[i] * e_h[k]
+        positions[i, 2] = anchor[2] + zz[i]
+        tangents[i, 2] = tz[i]
+    return positions, tangents, tension
+
+
 def _frozen(a) -> np.ndarray:
     a = np.array(a, dtype=float)
     a.setflags(write=False)
@@ -351,61 +409,11 @@ class CatenarySolution:
         s = np.atleast_1d(np.asarray(s_m, dtype=float))
         if s.ndim != 1:
             raise InputError("s_m", f"array of shape {s.shape}", "must be a scalar or a 1-D array")
-        check_range("s_m", s, 0.0, length, unit="m")
-        h, v = self.horizontal_tension_N, self.vertical_force_N
-        lb = self.length_on_seabed_m
-        x_b = self._touchdown_x_m
-        n = s.size
-        xh = np.zeros(n)        # horizontal coordinate along e_h from the anchor
-        zz = np.zeros(n)        # height above the anchor
-        th = np.zeros(n)        # tangent components (along e_h, along e_z)
-        tz = np.zeros(n)
-        tension = np.zeros(n)
-
-        ground = s <= lb if lb > 0.0 else np.zeros(n, dtype=bool)
-        sg = s[ground]
-        if self.regime == REGIME_SLACK:
-            ratio = x_b / lb
-            xh[ground] = sg * ratio
-            th[ground] = ratio
-        else:
-            if cb > 0.0 and h < cb * w * lb:
-                # tension vanishes at s0 = L_B - H/(C_B w) > 0: T = C_B w (s - s0) beyond it
-                s0 = lb - h / (cb * w)
-                ds = np.maximum(sg - s0, 0.0)
-                tg = cb * w * ds
-                stretch = cb * w * ds**2 / (2.0 * ea)
-            elif cb > 0.0:
-                # tension positive down to the anchor: T = H - C_B w (L_B - s)
-                tg = np.maximum(h - cb * w * (lb - sg), 0.0)
-                stretch = (h * sg - cb * w * (lb * sg - 0.5 * sg**2)) / ea
-            else:
-                tg = np.full(sg.shape, h)
-                stretch = h * sg / ea
-            xh[ground] = sg + stretch
-            th[ground] = 1.0 + tg / ea
-            tension[ground] = tg
-
-        up = ~ground
-        sigma = s[up] - lb
-        v0 = max(v - w * length, 0.0)
-        vs = v0 + w * sigma
-        t_up = np.hypot(h, vs)
-        if h > 0.0:
-            b, d = v0 / h, w * sigma / h
-            xh[up] = x_b + h / w * _asinh_diff(b, d) + h * sigma / ea
-            zz[up] = h / w * _hypot_diff(b, d) + (v0 * sigma + 0.5 * w * sigma**2) / ea
-            th[up] = h * (1.0 / t_up + 1.0 / ea)
-            tz[up] = vs * (1.0 / t_up + 1.0 / ea)
-        else:  # vertical hanging part
-            xh[up] = x_b
-            zz[up] = sigma + (v0 * sigma + 0.5 * w * sigma**2) / ea
-            tz[up] = 1.0 + vs / ea
-        tension[up] = t_up
-
-        positions = self._anchor_m + np.outer(xh, self._e_h) + np.outer(zz, _E_Z)
-        tangents = np.outer(th, self._e_h) + np.outer(tz, _E_Z)
-        return positions, tangents, tension
+        if s.size and not (s.min() >= 0.0 and s.max() <= length):  # also catches NaN
+            check_range("s_m", s, 0.0, length, unit="m")
+        return _state_kernel(s, self.horizontal_tension_N, self.vertical_force_N, self.length_on_seabed_m,
+                             self._touchdown_x_m, length, ea, w, cb, self.regime == REGIME_SLACK, self._anchor_m,
+                             self._e_h)
 
     def profile(self, n_points: int = 101):
         """:meth:`state_at` at ``n_points`` (>= 2) equally spaced unstretched arc lengths in [0, L]."""
@@ -417,12 +425,13 @@ def _as_point(name: str, value) -> np.ndarray:
     p = np.asarray(value, dtype=float)
     if p.shape != (3,):
         raise InputError(name, f"array of shape {p.shape}", "must be a 3-vector (x, y, z) in m")
-    check_finite(name, p, unit="m")
+    if not (math.isfinite(p[0]) and math.isfinite(p[1]) and math.isfinite(p[2])):
+        check_finite(name, p, unit="m")
     return p
 
 
 def solve_catenary(anchor_m, fairlead_m, length_m, ea_N, wet_weight_N_m, seabed_z_m,
-                   friction_coefficient=0.0) -> CatenarySolution:
+                   friction_coefficient=0.0, guess=None) -> CatenarySolution:
     """Static elastic catenary between a pinned anchor on a flat seabed and a fairlead above it.
 
     Equations, solver and regimes: see the module docstring (Jonkman 2007, NREL/TP-500-41958;
@@ -444,6 +453,10 @@ def solve_catenary(anchor_m, fairlead_m, length_m, ea_N, wet_weight_N_m, seabed_
         Height of the flat seabed, m (the reference case: -1018).
     friction_coefficient : float
         Seabed friction coefficient C_B >= 0 (0: frictionless seabed).
+    guess : CatenarySolution or None
+        A solution of the same line for a nearby fairlead (the previous time step): Newton starts
+        from its (H, V) instead of the Peyrot-Goulois guess when both are > 0. Only the start
+        changes, so the result is the same to the closure tolerance.
 
     Returns
     -------
@@ -497,16 +510,21 @@ def solve_catenary(anchor_m, fairlead_m, length_m, ea_N, wet_weight_N_m, seabed_
             return _vertical_solution(anchor, e_h, x_t, z_t, length, ea, w, cb)
 
     tol = _SPAN_RTOL * distance
-    h0, v0 = _initial_guess(x_t, z_t, length, w)
-    hv = _newton(x_t, z_t, length, ea, w, cb, h0, v0, tol)
-    if hv is None:
+    ok = False
+    if guess is not None and guess.horizontal_tension_N > 0.0 and guess.vertical_force_N > 0.0:
+        ok, h, v = _newton(x_t, z_t, length, ea, w, cb, guess.horizontal_tension_N, guess.vertical_force_N, tol)
+    if not ok:
+        h0, v0 = _initial_guess(x_t, z_t, length, w)
+        ok, h, v = _newton(x_t, z_t, length, ea, w, cb, h0, v0, tol)
+    if not ok:
         try:
             h1, v1 = _bracketed(x_t, z_t, length, ea, w, cb, tol)
         except (RuntimeError, ValueError) as exc:  # pragma: no cover - defensive: never seen
             raise InputError("catenary geometry", f"X = {x_t:.6g} m, Z = {z_t:.6g} m, L = {length:.6g} m",
                              f"has no static solution found by the solver ({exc})") from exc
-        hv = _newton(x_t, z_t, length, ea, w, cb, h1, v1, tol) or (h1, v1)
-    h, v = hv
+        ok, h, v = _newton(x_t, z_t, length, ea, w, cb, h1, v1, tol)
+        if not ok:
+            h, v = h1, v1
     return _general_solution(anchor, e_h, x_t, z_t, h, v, length, ea, w, cb)
 
 
@@ -541,17 +559,20 @@ def _make(anchor, e_h, x_t, z_t, h, v, lb, h_anchor, stiffness, regime, touchdow
 
 
 def _in_plane(e_h, k_hh, k_hz, k_zh, k_zz, k_tt):
-    """3x3 earth-frame matrix from in-plane (e_h, e_z) entries and the transverse entry k_tt."""
-    e_t = np.cross(_E_Z, e_h)
-    return (k_hh * np.outer(e_h, e_h) + k_hz * np.outer(e_h, _E_Z) + k_zh * np.outer(_E_Z, e_h)
-            + k_zz * np.outer(_E_Z, _E_Z) + k_tt * np.outer(e_t, e_t))
+    """3x3 earth-frame matrix from in-plane (e_h, e_z) entries and the transverse entry k_tt:
+    k_hh e_h e_h^T + k_hz e_h e_z^T + k_zh e_z e_h^T + k_zz e_z e_z^T + k_tt e_t e_t^T, with
+    e_t = e_z x e_h = (-e_hy, e_hx, 0) (e_h horizontal)."""
+    cx, cy = float(e_h[0]), float(e_h[1])
+    return np.array([[k_hh * cx * cx + k_tt * cy * cy, (k_hh - k_tt) * cx * cy, k_hz * cx],
+                     [(k_hh - k_tt) * cx * cy, k_hh * cy * cy + k_tt * cx * cx, k_hz * cy],
+                     [k_zh * cx, k_zh * cy, k_zz]])
 
 
 def _general_solution(anchor, e_h, x_t, z_t, h, v, length, ea, w, cb):
     wl = w * length
-    _, _, jac = _closure(h, v, length, ea, w, cb)
-    k = -np.linalg.inv(jac)          # d(-H, -V)/d(X, Z)
-    stiffness = _in_plane(e_h, k[0, 0], k[0, 1], k[1, 0], k[1, 1], -h / x_t)
+    _, _, j_xh, j_xv, j_zh, j_zv = _closure(h, v, length, ea, w, cb)
+    det = j_xh * j_zv - j_xv * j_zh  # k = -J^-1 = d(-H, -V)/d(X, Z)
+    stiffness = _in_plane(e_h, -j_zv / det, j_xv / det, j_zh / det, -j_xh / det, -h / x_t)
     if v >= wl:
         return _make(anchor, e_h, x_t, z_t, h, v, 0.0, h, stiffness, REGIME_SUSPENDED, 0.0, length, ea, w, cb)
     lb = length - v / w

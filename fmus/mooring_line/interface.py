@@ -29,10 +29,12 @@ def reference_anchor_radius_m() -> float:
 
 
 def reference_anchor(line: int) -> tuple[float, float, float]:
-    """Earth-frame anchor position (m) of line 1..4 of the reference case."""
+    """Earth-frame anchor position (m) of line 1..4 of the reference case, rounded to 1e-9 m (below
+    the pretension solve's tolerance, so the defaults do not move with the last bits of a solver)."""
     azimuth = math.radians(ref.LINE_AZIMUTHS_DEG[line - 1])
     radius = reference_anchor_radius_m()
-    return (radius * math.cos(azimuth), radius * math.sin(azimuth), -ref.WATER_DEPTH_M)
+    return (round(radius * math.cos(azimuth), 9) + 0.0, round(radius * math.sin(azimuth), 9) + 0.0,
+            -ref.WATER_DEPTH_M)
 
 
 #: top nodes that take water kinematics in the default build: for the reference sea the wave

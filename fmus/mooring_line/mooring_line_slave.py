@@ -44,6 +44,10 @@ class MooringLine(TableSlave):
         self.line = build_line({**parameters, **inputs}, self.water_nodes)
         self.dynamic = parameters["mode"] == "dynamic"
         self.feedthrough = not self.dynamic
+        if not self.dynamic:
+            # node outputs: the element ends of an n_elements line (water nodes: its top ones)
+            arc = np.linspace(0.0, self.line.line_type.length_m, parameters["n_elements"] + 1)
+            self._qs_arc_lengths = arc if self.node_outputs else arc[len(arc) - self.water_nodes:]
         self.use_water = self.dynamic and bool(parameters["use_water_inputs"]) and self.water_nodes > 0
         if self.dynamic and self.water_nodes:
             # where the water-node position outputs come from in the unknown vector: x of the top
@@ -90,11 +94,13 @@ class MooringLine(TableSlave):
         except InputError as error:
             raise fmu_error(error) from None
         fairlead, anchor = solution.fairlead_force_N, solution.anchor_force_N
-        nodes, _, tension = solution.state_at(np.linspace(0.0, self.line.line_type.length_m,
-                                                          max(self.node_outputs, 21)))
-        minimum = float(np.min(tension))
-        real[self._forces] = (*fairlead, np.linalg.norm(fairlead), *anchor, np.linalg.norm(anchor), minimum)
+        # a catenary's tension is least at the anchor: it grows with V(s) along the suspended part
+        # and falls towards the anchor (friction) along the grounded part
+        minimum = solution.anchor_tension_N
+        real[self._forces] = (*fairlead, solution.fairlead_tension_N, *anchor, minimum, minimum)
         self.other[self._slack] = bool(minimum <= 0.0)
+        if self.water_nodes or self.node_outputs:
+            nodes = solution.state_at(self._qs_arc_lengths)[0]
         if self.water_nodes:
             water_nodes = nodes[::-1][: self.water_nodes]
             for k, s in enumerate(self._water_nodes_out):

@@ -39,8 +39,10 @@ class QuasiStaticLine:
                              "(the anchor is pinned on the seabed)", "m")
 
     def solve(self, fairlead_m) -> CatenarySolution:
-        """The catenary for the fairlead at ``fairlead_m`` (3,), m, earth frame."""
+        """The catenary for the fairlead at ``fairlead_m`` (3,), m, earth frame (Newton warm-started
+        from the previous solution)."""
         lt = self.line_type
         self.last = solve_catenary(self.anchor_m, np.asarray(fairlead_m, dtype=float), lt.length_m, lt.ea_N,
-                                   self.wet_weight_N_m, self.seabed_z_m, self.friction_coefficient)
+                                   self.wet_weight_N_m, self.seabed_z_m, self.friction_coefficient,
+                                   guess=self.last)
         return self.last

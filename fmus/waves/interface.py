@@ -9,8 +9,10 @@ from ..common import reference_case as ref
 from ..common.validation import InputError, check_integer
 from ..common.variables import VariableTable, integer, real
 
-#: Query points of the default build; ``moorcosim build-fmus --waves-points N`` changes it.
-DEFAULT_POINTS = 40
+#: Query points of the default build, enough for one Waves.fmu to serve the whole coupled spar: the
+#: hull's 40 water points (39 strips and the keel) and 4 water nodes on each of the 4 lines;
+#: ``moorcosim build-fmus --waves-points N`` changes it.
+DEFAULT_POINTS = 56
 #: Levels available to a piecewise-linear current profile.
 CURRENT_LEVELS = 8
 
@@ -36,6 +38,9 @@ def waves_table(n_points: int = DEFAULT_POINTS) -> VariableTable:
         real("gamma", "parameter", "1", "JONSWAP peak enhancement factor, in [1, 20]", ref.GAMMA),
         integer("seed", "parameter", "seed of the random phases and frequencies, >= 0", 1),
         integer("n_components", "parameter", "number of wave components, >= 1", 200),
+        integer("active_points", "parameter",
+                f"query points evaluated, 1..active_points (0 to {n_points}); the others' outputs stay 0",
+                n_points),
         real("wave_heading", "parameter", "rad", "direction the waves travel towards, from +x towards +y", 0.0),
         real("depth", "parameter", "m", "water depth (seabed at z = -depth), > 0", ref.WATER_DEPTH_M),
         real("rho", "parameter", "kg/m3", "water density, > 0", ref.WATER_DENSITY_KG_M3),

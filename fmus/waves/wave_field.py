@@ -28,7 +28,9 @@ The depth factors are evaluated in overflow-safe form (z' in [-h, 0], so every e
     sinh(k(z'+h)) / sinh(kh) = e^{kz'} (1 - e^{-2k(z'+h)}) / (1 - e^{-2kh})
     cosh(k(z'+h)) / cosh(kh) = e^{kz'} (1 + e^{-2k(z'+h)}) / (1 + e^{-2kh})
 
-with 1 - e^{-x} computed as -expm1(-x), which keeps full relative accuracy as kh -> 0 (there the
+with 1 - e^{-x} computed as -expm1(-x), which keeps full relative accuracy as kh -> 0 (in the
+kernel e^{-2k(z'+h)} is e^{-2kh} / e^{2kz'} wherever it is below e^{-1/2}, one exponential less,
+and a component with e^{kz'} < 1e-150 contributes nothing) (there the
 ratios tend to 1/(kh), (z'+h)/h and 1, and a omega / (kh) -> a sqrt(g/h) stays finite).
 
 Points above the instantaneous surface (z > eta) are dry: zero velocity, acceleration and dynamic
@@ -53,12 +55,12 @@ __all__ = ["WaveField", "WaveKinematics"]
 
 
 @njit(cache=True)
-def _kinematics_kernel(along, z, k, time_phase, amplitude, w_vel, w_acc, w_pressure, h, r):
+def _kinematics_kernel(along, z, k, time_phase, amplitude, w_vel, w_acc, w_pressure, exp_2kh, h, r):
     """The sums of the module docstring at n points in one pass per point (compiled).
 
     along (n,): x cos b + y sin b, m; z (n,), m (>= -h); per component (m,): wavenumber k, the
-    time part of the phase (phi - omega t) mod 2 pi, amplitude and the velocity, acceleration and
-    pressure weights with their depth denominators folded in; ramp value r. Returns eta, u_h,
+    time part of the phase (phi - omega t) mod 2 pi, amplitude, the velocity, acceleration and
+    pressure weights with their depth denominators folded in and e^{-2kh}; ramp value r. Returns eta, u_h,
     u_z, a_h, a_z, p_d (n,) and wet (n,) bool; dry points get zeros. Two loops over the
     components per point: the first gives eta (and keeps cos, sin), which sets the Wheeler
     coordinate z' of the second.
@@ -84,9 +86,16 @@ def _kinematics_kernel(along, z, k, time_phase, amplitude, w_vel, w_acc, w_press
         uh = uz = ah = az = pd = 0.0
         for j in range(m):
             ekz = np.exp(zs * k[j])                          # e^{k z'}
+            if ekz < 1e-150:                                 # both parts < e^{kz'}: nothing left
+                continue
             q = -2.0 * (zs + h) * k[j]                       # -2 k (z' + h) <= 0
-            cosh_part = ekz * (1.0 + np.exp(q))              # 2 e^{-kh} cosh(k(z'+h))
-            sinh_part = ekz * (-np.expm1(q))                 # 2 e^{-kh} sinh(k(z'+h))
+            if q < -0.5:   # e^q = e^{-2kh} / e^{2kz'}: no second exp; 1 - e^q >= 0.39, no cancellation
+                eq = exp_2kh[j] / (ekz * ekz)
+                cosh_part = ekz * (1.0 + eq)                 # 2 e^{-kh} cosh(k(z'+h))
+                sinh_part = ekz * (1.0 - eq)                 # 2 e^{-kh} sinh(k(z'+h))
+            else:
+                cosh_part = ekz * (1.0 + np.exp(q))
+                sinh_part = ekz * (-np.expm1(q))
             c, s = cos_t[j], sin_t[j]
             uh += w_vel[j] * cosh_part * c
             pd += w_pressure[j] * cosh_part * c
@@ -193,6 +202,7 @@ class WaveField:
         self._cos_b = float(np.cos(components.heading_rad))
         self._sin_b = float(np.sin(components.heading_rad))
         exp_2kh = np.exp(-2.0 * k * h)
+        self._exp_2kh = exp_2kh
         one_minus = -np.expm1(-2.0 * k * h)                    # 1 - e^{-2kh} = 2 e^{-kh} sinh(kh)
         one_plus = 1.0 + exp_2kh                               # 1 + e^{-2kh} = 2 e^{-kh} cosh(kh)
         # Component weights with the depth-factor denominators folded in, each (m,):
@@ -231,6 +241,11 @@ class WaveField:
         x, y = np.ravel(x), np.ravel(y)
         theta = self._phase_matrix(t, x, y)
         return self._ramp_value(t) * (np.cos(theta) @ self._amplitude)
+
+    def elevation_at_origin(self, t_s) -> float:
+        """Surface elevation eta(t, 0, 0) in m (the same sum as :meth:`elevation`, at x = y = 0)."""
+        t = self._time(t_s)
+        return float(self._ramp_value(t) * (np.cos(self._phase - self._omega * t) @ self._amplitude))
 
     def elevation_history(self, t_s, x_m, y_m) -> np.ndarray:
         """Surface elevation in m at one point (x_m, y_m in m) for times t_s (s, >= 0, shape (T,)).
@@ -279,7 +294,7 @@ class WaveField:
         time_phase = np.mod(self._phase - self._omega * t, 2.0 * np.pi)   # (m,), reduced once
         eta, u_h, u_z, a_h, a_z, p_dyn, wet = _kinematics_kernel(
             x * self._cos_b + y * self._sin_b, z, self._k, time_phase, self._amplitude, self._w_vel, self._w_acc,
-            self._w_pressure, h, r)
+            self._w_pressure, self._exp_2kh, h, r)
         n = points.shape[0]
         velocity = np.zeros((n, 3))
         acceleration = np.zeros((n, 3))

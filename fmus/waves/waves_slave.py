@@ -7,7 +7,7 @@ the build-time arguments, and a future import must be the first statement.
 import numpy as np
 
 from moorcosim.fmus.common.slave import TableSlave
-from moorcosim.fmus.common.validation import InputError
+from moorcosim.fmus.common.validation import InputError, check_integer
 from moorcosim.fmus.waves.interface import DEFAULT_POINTS, OUTPUT_FAMILIES, build_wave_field, fmu_error, waves_table
 
 
@@ -26,17 +26,23 @@ class Waves(TableSlave):
 
     def setup(self, parameters):
         self.field = build_wave_field(parameters)
+        self.active = check_integer("active_points", parameters["active_points"], 0, self.n_points)
+        self._query = [slice(s.start, s.start + self.active) for s in self._query]
+        self._out = {stem: slice(s.start, s.start + self.active) for stem, s in self._out.items()}
 
     def update_outputs(self, time_s):
-        points = np.column_stack([self.real[s] for s in self._query])
+        real = self.real
+        real[self._origin] = self.field.elevation_at_origin(time_s)
+        if not self.active:
+            return
+        points = np.column_stack([real[s] for s in self._query])
         try:
             kin = self.field.kinematics(time_s, points)
         except InputError as error:
             raise fmu_error(error) from None
-        out, real = self._out, self.real
+        out = self._out
         real[out["elevation"]] = kin.elevation_m
         real[out["velocity_x"]], real[out["velocity_y"]], real[out["velocity_z"]] = kin.velocity_m_s.T
         real[out["acceleration_x"]], real[out["acceleration_y"]], real[out["acceleration_z"]] = \
             kin.acceleration_m_s2.T
         real[out["dynamic_pressure"]] = kin.dynamic_pressure_Pa
-        real[self._origin] = self.field.elevation(time_s, np.zeros(1), np.zeros(1))[0]
