@@ -259,12 +259,12 @@ def run_plan(plan: AnalysisPlan, sims: dict, progress=None) -> Results:
         names = [f"fairlead{j}_{a}" for j in range(1, n_lines + 1) for a in AXES]
         sims["motion"] = Playback(names, ["m"] * len(names),
                                   plan.motion.fairlead_m[:steps + 1].reshape(steps + 1, -1))
-    master = Master(sims, plan.connections, plan.macro_step_s, plan.groups)
-    master.initialize()
-    tension_refs = [sims[name].real_references(["fairlead_tension"]) for name in lines]
+    recorded = {name: ["fairlead_tension"] for name in lines}
     if strategy.hull:
-        hull_refs = sims["hull"].real_references(
-            ["surge", "heave", "pitch"] + [f"fairlead{j}_{a}" for j in range(1, n_lines + 1) for a in AXES])
+        recorded["hull"] = ["surge", "heave", "pitch"] + [f"fairlead{j}_{a}" for j in range(1, n_lines + 1)
+                                                          for a in AXES]
+    master = Master(sims, plan.connections, plan.macro_step_s, plan.groups, recorded=recorded)
+    master.initialize()
     hull_record = np.zeros((steps + 1, 3 + 3 * n_lines))
     tensions = np.zeros((steps + 1, n_lines))
     recorded, stop_reason = 0, None
@@ -273,9 +273,9 @@ def run_plan(plan: AnalysisPlan, sims: dict, progress=None) -> Results:
         for k in range(steps + 1):
             if k:
                 master.step()
-            tensions[k] = [sims[name].get_real_vr(refs)[0] for name, refs in zip(lines, tension_refs)]
+            tensions[k] = [master.recorded_values(name)[0] for name in lines]
             if strategy.hull:
-                hull_record[k] = sims["hull"].get_real_vr(hull_refs)
+                hull_record[k] = master.recorded_values("hull")
             recorded = k + 1
             if progress is not None:
                 progress(k, steps)

@@ -2,10 +2,11 @@
 
 Interface (libcosim-like, tested with mock simulators in ``tests/test_master.py``):
 
-* ``Master(simulators, connections, macro_step_s, groups)``: ``simulators`` by name (any
-  object with ``real_references``, ``set_real_vr``, ``get_real_vr``, ``step`` and ``unit``,
-  e.g. :class:`.fmu_hosts.FmpyHost`); ``connections`` from an output of one simulator to an
-  input of another; ``groups`` the order in which simulators are stepped within a macro step.
+* ``Master(simulators, connections, macro_step_s, groups, recorded=None)``: ``simulators`` by
+  name (any object with ``real_references``, ``set_real_vr``, ``get_real_vr``, ``step`` and
+  ``unit``, e.g. :class:`.fmu_hosts.FmpyHost`); ``connections`` from an output of one simulator
+  to an input of another; ``groups`` the order in which simulators are stepped within a macro
+  step; ``recorded``: outputs to record per simulator, read by ``recorded_values(name)``.
 * ``setup()``: resolves every connection to value references and checks that the two ends
   carry the same unit (a ValueError names the connection otherwise).
 * ``initialize()``: one exchange of all connections, so every input holds the value its
@@ -24,6 +25,11 @@ groups produced for t_{k+1}; a group stepped earlier sees the others' outputs at
 coupled spar: hull first (with the lines' fairlead forces and the water at t_k), then the lines
 (moved from the fairlead position at t_k with the secant velocity (x_{k+1} - x_k) / h to the
 hull's new position), then the waves (evaluated at the hull's new query points).
+
+Reads and writes: the outputs the master needs from a simulator (for every connection and the
+recorded ones) are read in one ``get_real_vr`` call when first needed after it was stepped or
+its inputs were set; all inputs of a simulator are written in one ``set_real_vr`` call. (An
+FMI call into a Python FMU costs about 13 us, so this halves the calls of a coupled step.)
 
 What a connection delivers (its ``mode``): ``"value"``, the source's current output;
 ``"previous"``, the source's output at the previous exchange of that connection (one macro
@@ -75,7 +81,8 @@ class Master:
     """Fixed-step co-simulation by connections; see the module docstring for the call order."""
 
     def __init__(self, simulators: dict, connections: Sequence[Connection], macro_step_s: float,
-                 groups: Sequence[Sequence[str]], start_time_s: float = 0.0):
+                 groups: Sequence[Sequence[str]], start_time_s: float = 0.0,
+                 recorded: dict[str, Sequence[str]] | None = None):
         if not macro_step_s > 0:
             raise ValueError(f"macro_step_s = {macro_step_s:g} s is out of range: must be > 0 s")
         names = [n for group in groups for n in group]
@@ -87,8 +94,9 @@ class Master:
         self.groups = [list(g) for g in groups]
         self.start_time_s = float(start_time_s)
         self.steps = 0
-        self._plan = None
+        self._ready = False
         self.wall_s = {name: 0.0 for name in simulators}
+        self.recorded = {name: list(variables) for name, variables in (recorded or {}).items()}
 
     @property
     def time_s(self) -> float:
@@ -109,37 +117,73 @@ class Master:
                 raise ValueError(f"connection {c.source}.{c.source_variable} -> {c.target}.{c.target_variable}: "
                                  f"unit {expected!r} does not match {target_unit!r}")
             inputs_by_target[c.target].append(c)
-        plan = {}
+        # every output read from a simulator (connections, then recorded), read in one call
+        read_names: dict[str, list[str]] = {name: [] for name in self.simulators}
+        for c in self.connections:
+            if c.source_variable not in read_names[c.source]:
+                read_names[c.source].append(c.source_variable)
+        for name, variables in self.recorded.items():
+            if name not in self.simulators:
+                raise ValueError(f"recorded outputs of {name!r}: no such simulator")
+            read_names[name] += [v for v in variables if v not in read_names[name]]
+        self._read_index = {name: {v: i for i, v in enumerate(names)} for name, names in read_names.items()}
+        self._read_refs = {name: self.simulators[name].real_references(names)
+                           for name, names in read_names.items() if names}
+        # every input of a simulator, written in one call: (refs, [(source, indices in its read,
+        # positions in the write, modes or None)])
+        writes = {}
         for target, conns in inputs_by_target.items():
-            by_source: dict[str, list[Connection]] = {}
-            for c in conns:
-                by_source.setdefault(c.source, []).append(c)
-            plan[target] = [
-                (source,
-                 self.simulators[source].real_references([c.source_variable for c in cs]),
-                 self.simulators[target].real_references([c.target_variable for c in cs]),
-                 None if all(c.mode == "value" for c in cs) else np.array([MODES.index(c.mode) for c in cs]))
-                for source, cs in by_source.items()]
-        self._plan = plan
+            if not conns:
+                continue
+            by_source: dict[str, list[int]] = {}
+            for k, c in enumerate(conns):
+                by_source.setdefault(c.source, []).append(k)
+            parts = []
+            for source, ks in by_source.items():
+                cs = [conns[k] for k in ks]
+                modes = None if all(c.mode == "value" for c in cs) else np.array([MODES.index(c.mode) for c in cs])
+                parts.append((source, np.array([self._read_index[source][c.source_variable] for c in cs]),
+                              np.array(ks), modes))
+            writes[target] = (self.simulators[target].real_references([c.target_variable for c in conns]),
+                              len(conns), parts)
+        self._writes = writes
+        self._ready = True
+        self._outputs: dict[str, np.ndarray] = {}
         self._previous: dict = {}
 
-    def _exchange(self, target: str) -> None:
-        wall = self.wall_s
-        for source, source_refs, target_refs, modes in self._plan[target]:
+    def _read(self, name: str) -> np.ndarray:
+        """The outputs of ``name`` that the master reads, read once until it is stepped or its inputs are set."""
+        values = self._outputs.get(name)
+        if values is None:
             t0 = time.perf_counter()
-            current = self.simulators[source].get_real_vr(source_refs)
-            t1 = time.perf_counter()
-            wall[source] += t1 - t0
+            values = self._outputs[name] = self.simulators[name].get_real_vr(self._read_refs[name])
+            self.wall_s[name] += time.perf_counter() - t0
+        return values
+
+    def recorded_values(self, name: str) -> np.ndarray:
+        """The current values of ``recorded[name]`` (in that order), from the same read as the exchange."""
+        if not self._ready:
+            self.setup()
+        return self._read(name)[[self._read_index[name][v] for v in self.recorded[name]]]
+
+    def _exchange(self, target: str) -> None:
+        if target not in self._writes:
+            return
+        refs, n, parts = self._writes[target]
+        values = np.empty(n)
+        for source, indices, positions, modes in parts:
+            current = self._read(source)[indices]
             if modes is None:  # every connection of this pair is "value"
-                values = current
+                values[positions] = current
             else:
                 previous = self._previous.get((source, target), current)
-                values = np.where(modes == 0, current,
-                                  np.where(modes == 1, previous, (current - previous) / self.macro_step_s))
+                values[positions] = np.where(modes == 0, current,
+                                             np.where(modes == 1, previous, (current - previous) / self.macro_step_s))
                 self._previous[(source, target)] = current
-            t2 = time.perf_counter()
-            self.simulators[target].set_real_vr(target_refs, values)
-            wall[target] += time.perf_counter() - t2
+        t0 = time.perf_counter()
+        self.simulators[target].set_real_vr(refs, values)
+        self.wall_s[target] += time.perf_counter() - t0
+        self._outputs.pop(target, None)  # a direct-feedthrough output may change with its inputs
 
     def initialize(self) -> None:
         """Give every input its source's value at the start time (secant inputs get 0).
@@ -147,7 +191,7 @@ class Master:
         Two passes over the groups, so that an input fed by a group later in the order (a
         direct-feedthrough output that depends on an earlier group's output) is consistent too.
         """
-        if self._plan is None:
+        if not self._ready:
             self.setup()
         for _ in range(2):
             for group in self.groups:
@@ -167,6 +211,7 @@ class Master:
                 t0 = time.perf_counter()
                 self.simulators[name].step(self.macro_step_s)
                 self.wall_s[name] += time.perf_counter() - t0
+                self._outputs.pop(name, None)
         self.steps += 1
 
     def terminate(self) -> None:

@@ -11,6 +11,8 @@ File ``<analysis>_<case>.h5`` (h5py), one per run:
   ``completed`` (bool) and, when not completed, ``stopped_at_s`` and ``stop_reason``; the static
   equilibrium the run starts from (``equilibrium_surge_m``, ``equilibrium_heave_m``,
   ``equilibrium_pitch_rad``, ``equilibrium_fairlead_tension_N``);
+* group ``wall_time``: attributes ``total_s`` (wall-clock s of the time loop) and ``<simulator>_s``
+  per simulator (s spent in its steps, reads and writes; :attr:`.master.Master.wall_s`);
 * group ``statistics/<quantity>`` (``surge`` in m, ``line1_tension`` in kN) with the attributes
   ``unit``, ``mean``, ``std_wf``, ``std_lf``, ``std_total``, ``max``, ``min``, and
   ``statistics/`` attributes ``window`` and ``note``.
@@ -181,6 +183,8 @@ def write_results_file(path, results, *, system_toml: str, system_path: str, ram
         g = f.create_group("statistics")
         g.attrs["window"] = window
         g.attrs["note"] = note
+        timing = f.require_group("wall_time")
+        timing.attrs.update({f"{name}_s": float(seconds) for name, seconds in getattr(results, "wall_s", {}).items()})
         for name, values in stats.items():
             q = g.create_group(name)
             q.attrs["unit"] = QUANTITIES[name][0]

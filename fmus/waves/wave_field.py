@@ -55,19 +55,22 @@ __all__ = ["WaveField", "WaveKinematics"]
 
 
 @njit(cache=True)
-def _kinematics_kernel(along, z, k, time_phase, amplitude, w_vel, w_acc, w_pressure, exp_2kh, h, r):
+def _kinematics_kernel(along, z, k, time_phase, amplitude, w_vel, w_acc, w_pressure, exp_2kh, h, r, cos_b, sin_b,
+                       current_z, current_speed, cos_c, sin_c):
     """The sums of the module docstring at n points in one pass per point (compiled).
 
     along (n,): x cos b + y sin b, m; z (n,), m (>= -h); per component (m,): wavenumber k, the
     time part of the phase (phi - omega t) mod 2 pi, amplitude, the velocity, acceleration and
-    pressure weights with their depth denominators folded in and e^{-2kh}; ramp value r. Returns eta, u_h,
-    u_z, a_h, a_z, p_d (n,) and wet (n,) bool; dry points get zeros. Two loops over the
-    components per point: the first gives eta (and keeps cos, sin), which sets the Wheeler
-    coordinate z' of the second.
+    pressure weights with their depth denominators folded in and e^{-2kh}; ramp value r; wave
+    heading (cos b, sin b); the current profile's levels (L,) (increasing; L = 0: no current), speeds
+    and heading (cos, sin). Returns eta (n,), velocity (n, 3) (waves and current), acceleration
+    (n, 3), p_d (n,) and wet (n,) bool; dry points get zeros. Two loops over the components per
+    point: the first gives eta (and keeps cos, sin), which sets the Wheeler coordinate z' of the
+    second.
     """
     n, m = along.shape[0], k.shape[0]
-    eta, u_h, u_z = np.zeros(n), np.zeros(n), np.zeros(n)
-    a_h, a_z, p_d = np.zeros(n), np.zeros(n), np.zeros(n)
+    eta, p_d = np.zeros(n), np.zeros(n)
+    velocity, acceleration = np.zeros((n, 3)), np.zeros((n, 3))
     wet = np.zeros(n, dtype=np.bool_)
     cos_t, sin_t = np.empty(m), np.empty(m)
     for i in range(n):
@@ -102,8 +105,15 @@ def _kinematics_kernel(along, z, k, time_phase, amplitude, w_vel, w_acc, w_press
             ah += w_acc[j] * cosh_part * s
             uz += w_vel[j] * sinh_part * s
             az -= w_acc[j] * sinh_part * c
-        u_h[i], u_z[i], a_h[i], a_z[i], p_d[i] = r * uh, r * uz, r * ah, r * az, r * pd
-    return eta, u_h, u_z, a_h, a_z, p_d, wet
+        current = np.interp(z[i], current_z, current_speed) if current_z.shape[0] else 0.0
+        velocity[i, 0] = r * uh * cos_b + current * cos_c
+        velocity[i, 1] = r * uh * sin_b + current * sin_c
+        velocity[i, 2] = r * uz
+        acceleration[i, 0] = r * ah * cos_b
+        acceleration[i, 1] = r * ah * sin_b
+        acceleration[i, 2] = r * az
+        p_d[i] = r * pd
+    return eta, velocity, acceleration, p_d, wet
 
 SEABED_TOLERANCE_M = 1e-9      # points this far below the seabed are treated as on it (rounding)
 _DISPERSION_RTOL = 1e-9        # components' wavenumbers must satisfy the dispersion relation
@@ -201,6 +211,12 @@ class WaveField:
         self._amplitude = a
         self._cos_b = float(np.cos(components.heading_rad))
         self._sin_b = float(np.sin(components.heading_rad))
+        # the current as the kernel takes it: levels (increasing), speeds, cos and sin of its heading
+        if current is None:
+            self._current = (np.zeros(0), np.zeros(0), 0.0, 0.0)
+        else:
+            self._current = (np.asarray(current.z_m, dtype=float), np.asarray(current.speed_m_s, dtype=float),
+                             float(np.cos(current.heading_rad)), float(np.sin(current.heading_rad)))
         exp_2kh = np.exp(-2.0 * k * h)
         self._exp_2kh = exp_2kh
         one_minus = -np.expm1(-2.0 * k * h)                    # 1 - e^{-2kh} = 2 e^{-kh} sinh(kh)
@@ -292,21 +308,7 @@ class WaveField:
 
         r = self._ramp_value(t)
         time_phase = np.mod(self._phase - self._omega * t, 2.0 * np.pi)   # (m,), reduced once
-        eta, u_h, u_z, a_h, a_z, p_dyn, wet = _kinematics_kernel(
+        eta, velocity, acceleration, p_dyn, wet = _kinematics_kernel(
             x * self._cos_b + y * self._sin_b, z, self._k, time_phase, self._amplitude, self._w_vel, self._w_acc,
-            self._w_pressure, self._exp_2kh, h, r)
-        n = points.shape[0]
-        velocity = np.zeros((n, 3))
-        acceleration = np.zeros((n, 3))
-        velocity[:, 0] = u_h * self._cos_b
-        velocity[:, 1] = u_h * self._sin_b
-        velocity[:, 2] = u_z
-        acceleration[:, 0] = a_h * self._cos_b
-        acceleration[:, 1] = a_h * self._sin_b
-        acceleration[:, 2] = a_z
-        if self.current is not None and np.any(wet):
-            velocity[wet] += self.current.velocity(z[wet])
-        dry = ~wet
-        velocity[dry] = 0.0
-        acceleration[dry] = 0.0
+            self._w_pressure, self._exp_2kh, h, r, self._cos_b, self._sin_b, *self._current)
         return WaveKinematics(eta, velocity, acceleration, p_dyn, wet)
