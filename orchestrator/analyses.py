@@ -216,7 +216,7 @@ def plan_analysis(system: System, case: str | Case, analysis: str, duration_s: f
 
 
 def run_analysis(system: System, case: str | Case, analysis: str, duration_s: float, fmu_dir, out=None, *,
-                 motion: Results | None = None, line_mode: str | None = None, progress=None) -> Results:
+                 motion: Results | None = None, line_mode: str | None = None, progress=None, sink=None) -> Results:
     """Run ``analysis`` (``quasi_static``, ``decoupled``, ``coupled``) of ``case`` for ``duration_s`` (s)
     with the FMUs in ``fmu_dir`` in FMPy; macro step, line step and elements from ``system.analysis``.
 
@@ -225,6 +225,8 @@ def run_analysis(system: System, case: str | Case, analysis: str, duration_s: fl
     ``line_mode``: replaces the strategy's line mode (``coupled`` with ``'quasi_static'`` lines is
     the quasi-static analysis). ``out``: a folder to write ``<analysis>_<case>.csv`` to.
     ``progress``: called as ``progress(k, n_steps)`` after sample k (0..n_steps) is recorded.
+    ``sink``: called as ``sink(k, time_s, surge_m, heave_m, pitch_rad, tension_N (n_lines,),
+    fairlead_m (n_lines, 3))`` with each sample as it is recorded (e.g. ResultsStream.append).
 
     Stopping part-way: a KeyboardInterrupt (Ctrl-C, or raised by ``progress``) or an FmuStepError
     after the first sample does not propagate: the FMUs are closed and the samples recorded so far
@@ -239,7 +241,7 @@ def run_analysis(system: System, case: str | Case, analysis: str, duration_s: fl
     try:
         for instance in plan.instances:
             sims[instance.name] = FmpyHost(fmu_dir / instance.fmu, instance.parameters, instance_name=instance.name)
-        results = run_plan(plan, sims, progress)
+        results = run_plan(plan, sims, progress, sink)
     finally:
         for sim in sims.values():
             sim.close()
@@ -248,10 +250,10 @@ def run_analysis(system: System, case: str | Case, analysis: str, duration_s: fl
     return results
 
 
-def run_plan(plan: AnalysisPlan, sims: dict, progress=None) -> Results:
+def run_plan(plan: AnalysisPlan, sims: dict, progress=None, sink=None) -> Results:
     """Run ``plan`` in :class:`.master.Master` with its instances already made in ``sims`` (name ->
     host, e.g. :class:`.fmu_hosts.FmpyHost`; a de-coupled plan's motion Playback is added here) and
-    record the samples (see :func:`run_analysis` for ``progress`` and stopping part-way)."""
+    record the samples (see :func:`run_analysis` for ``progress``, ``sink`` and stopping part-way)."""
     steps, strategy = plan.steps, plan.strategy
     lines = plan.line_names
     n_lines = len(lines)
@@ -277,6 +279,14 @@ def run_plan(plan: AnalysisPlan, sims: dict, progress=None) -> Results:
             if strategy.hull:
                 hull_record[k] = master.recorded_values("hull")
             recorded = k + 1
+            if sink is not None:
+                if strategy.hull:
+                    row = hull_record[k]
+                    sink(k, k * plan.macro_step_s, row[0], row[1], row[2], tensions[k], row[3:].reshape(n_lines, 3))
+                else:
+                    m = plan.motion
+                    sink(k, k * plan.macro_step_s, m.surge_m[k], m.heave_m[k], m.pitch_rad[k], tensions[k],
+                         m.fairlead_m[k])
             if progress is not None:
                 progress(k, steps)
     except (KeyboardInterrupt, FmuStepError) as error:

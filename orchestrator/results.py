@@ -17,8 +17,16 @@ File ``<analysis>_<case>.h5`` (h5py), one per run:
   ``unit``, ``mean``, ``std_wf``, ``std_lf``, ``std_total``, ``max``, ``min``, and
   ``statistics/`` attributes ``window`` and ``note``.
 
-The file is created, marked ``completed = False``, when the run starts, and rewritten with the
-data when it ends (or stops part-way), so a run that dies hard leaves a file that says so.
+The file is created, marked ``completed = False``, when the run starts; :class:`ResultsStream`
+appends the samples to it as the run goes (every ``flush_every`` samples, opening and closing
+the file each time, so the file on disk is always whole), with ``stopped_at_s`` the time its
+record reaches and ``stop_reason`` saying it is still running; when the run ends (or stops
+part-way) :func:`write_results_file` rewrites it with the statistics. A run that dies hard
+(killed, power cut) so leaves a readable file that says where its record stops.
+
+Output interval: the file's time series hold every ``output_stride``-th macro step
+(``analysis.output_interval_s`` / ``macro_step_s``); the statistics are computed from every
+macro step whatever the stride (so max and min are not under-sampled).
 
 Statistics (:func:`run_statistics`): over the record after the ramp, t >= ramp_s, with
 :func:`.statistics.record_statistics`. A run of ``duration_s`` simulates ramp_s + duration_s,
@@ -38,7 +46,8 @@ import numpy as np
 
 from .statistics import LOW_FREQUENCY_BAND_RAD_S, record_statistics
 
-__all__ = ["DATASETS", "QUANTITIES", "STATISTICS", "StoredResults", "start_results_file", "write_results_file",
+__all__ = ["DATASETS", "QUANTITIES", "STATISTICS", "ResultsStream", "StoredResults", "start_results_file",
+           "write_results_file",
            "read_results", "run_statistics", "now_iso", "version"]
 
 #: dataset -> (units, description)
@@ -89,6 +98,8 @@ class StoredResults:
     attrs: dict = field(default_factory=dict)
     units: dict = field(default_factory=dict)
     statistics: dict = field(default_factory=dict)
+    #: wall-clock seconds of the time loop ("total") and per simulator, as the file's wall_time group holds them
+    wall_s: dict = field(default_factory=dict)
 
 
 def quantity(results, name: str) -> np.ndarray:
@@ -153,9 +164,64 @@ def start_results_file(path, **attrs) -> Path:
     return path
 
 
+class ResultsStream:
+    """Appends a run's samples to its started file (:func:`start_results_file`) as they come.
+
+    ``append(k, time_s, surge_m, heave_m, pitch_rad, tension_N (n_lines,), fairlead_m (n_lines, 3))``
+    takes every macro step k (0, 1, ...) and keeps those with k % output_stride == 0; every
+    ``flush_every`` kept samples (and at ``close``) they are written to the file, which is
+    opened and closed for it, and ``stopped_at_s`` is set to the last time written.
+    """
+
+    def __init__(self, path, n_lines: int, output_stride: int = 1, flush_every: int = 1000):
+        if not (isinstance(output_stride, int) and output_stride >= 1):
+            raise ValueError(f"output_stride = {output_stride!r} is out of range: must be a whole number >= 1")
+        self.path, self.n_lines, self.output_stride, self.flush_every = Path(path), n_lines, output_stride, flush_every
+        self._rows: list = []
+        self.written = 0
+
+    def append(self, k: int, time_s, surge_m, heave_m, pitch_rad, tension_N, fairlead_m) -> None:
+        if k % self.output_stride:
+            return
+        self._rows.append((float(time_s), float(surge_m), float(heave_m), float(pitch_rad),
+                           np.array(tension_N, dtype=float), np.array(fairlead_m, dtype=float)))
+        if len(self._rows) >= self.flush_every:
+            self.flush()
+
+    def flush(self) -> None:
+        import h5py
+
+        if not self._rows:
+            return
+        columns = list(zip(*self._rows))
+        blocks = {"time_s": np.array(columns[0]), "surge_m": np.array(columns[1]), "heave_m": np.array(columns[2]),
+                  "pitch_rad": np.array(columns[3]), "fairlead_tension_N": np.array(columns[4]),
+                  "fairlead_m": np.array(columns[5])}
+        n = len(self._rows)
+        with h5py.File(self.path, "a") as f:
+            for name, block in blocks.items():
+                if name not in f:
+                    d = f.create_dataset(name, shape=(0,) + block.shape[1:], maxshape=(None,) + block.shape[1:],
+                                         dtype=float, chunks=(1024,) + block.shape[1:])
+                    d.attrs["units"], d.attrs["description"] = DATASETS[name]
+                d = f[name]
+                d.resize(self.written + n, axis=0)
+                d[self.written:] = block
+            f.attrs["stopped_at_s"] = float(blocks["time_s"][-1])
+            f.attrs["stop_reason"] = (f"running (or died): the record reaches t = {blocks['time_s'][-1]:g} s "
+                                      f"at {now_iso()}")
+        self.written += n
+        self._rows.clear()
+
+    def close(self) -> None:
+        self.flush()
+
+
 def write_results_file(path, results, *, system_toml: str, system_path: str, ramp_s: float, duration_s: float,
-                       macro_step_s: float, started_at: str, ended_at: str | None = None) -> Path:
-    """Write ``results`` (:class:`.analyses.Results`) and its statistics to ``path`` (module docstring)."""
+                       macro_step_s: float, started_at: str, ended_at: str | None = None,
+                       output_stride: int = 1) -> Path:
+    """Write ``results`` (:class:`.analyses.Results`) and its statistics to ``path`` (module docstring):
+    the time series every ``output_stride`` samples, the statistics from all of them."""
     import h5py
 
     path = Path(path)
@@ -175,8 +241,9 @@ def write_results_file(path, results, *, system_toml: str, system_path: str, ram
             f.attrs.update({"equilibrium_surge_m": float(eq.surge_m), "equilibrium_heave_m": float(eq.heave_m),
                             "equilibrium_pitch_rad": float(eq.pitch_rad),
                             "equilibrium_fairlead_tension_N": np.asarray(eq.fairlead_tensions_N, dtype=float)})
+        f.attrs["output_interval_s"] = float(output_stride * macro_step_s)
         for name, (units, description) in DATASETS.items():
-            d = f.create_dataset(name, data=np.asarray(getattr(results, name), dtype=float))
+            d = f.create_dataset(name, data=np.asarray(getattr(results, name), dtype=float)[::output_stride])
             d.attrs["units"] = units
             d.attrs["description"] = description
         stats, window, note = run_statistics(results, ramp_s)
@@ -216,6 +283,8 @@ def read_results(path) -> StoredResults:
                 stats[name] = {k: _plain(v) for k, v in q.attrs.items()}
             stats["_window"] = _plain(f["statistics"].attrs["window"])
             stats["_note"] = _plain(f["statistics"].attrs["note"])
+        wall = {k[:-2]: float(v) for k, v in f["wall_time"].attrs.items()} if "wall_time" in f else {}
     return StoredResults(attrs["case"], attrs["analysis"], completed=bool(attrs["completed"]),
                          stopped_at_s=attrs.get("stopped_at_s"), ramp_s=float(attrs["ramp_s"]),
-                         system_toml=attrs["system_toml"], attrs=attrs, units=units, statistics=stats, **arrays)
+                         system_toml=attrs["system_toml"], attrs=attrs, units=units, statistics=stats, wall_s=wall,
+                         **arrays)

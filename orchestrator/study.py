@@ -11,7 +11,8 @@ Duration: ``duration_s`` is the length of the record after the ramp (that of the
 the system file's ``analysis.duration_s`` when None; each run simulates 0 <= t <= ramp_s +
 duration_s.
 
-Then, from the files: ``statistics.csv`` (columns ``case, analysis, quantity, unit, mean,
+Then, from the files: ``runs.csv`` (per run: completed or where it stopped, and the wall time
+per macro step in each FMU), ``statistics.csv`` (columns ``case, analysis, quantity, unit, mean,
 std_wf, std_lf, std_total, max, min``; surge in m, line-1 tension in kN), ``statistics.md`` (the
 same as Markdown tables, one per case, with the window and any note), the PNG figures (per case:
 time series of surge and of line-1 tension with the analyses overlaid, and their spectra, Welch,
@@ -142,6 +143,8 @@ def _run_case(system_path, case, analyses, out, duration_s, position, progress):
         started = res.now_iso()
         res.start_results_file(path, case=case, analysis=analysis, started_at=started, **common)
         files.append(str(path))
+        stride = int(round(a.output_interval_s / a.macro_step_s))
+        stream = res.ResultsStream(path, len(system.layout.lines), output_stride=stride)
         steps = int(round(total_s / a.macro_step_s))
         bar = _progress_bar(steps + 1, f"{case} {analysis}", position)
 
@@ -153,15 +156,19 @@ def _run_case(system_path, case, analyses, out, duration_s, position, progress):
 
         try:
             r = run_analysis(system, case, analysis, total_s, fmu_dir,
-                             motion=motion if analysis == "decoupled" else None, progress=step)
+                             motion=motion if analysis == "decoupled" else None, progress=step, sink=stream.append)
         except KeyboardInterrupt:
             stopped.append(f"{case} {analysis}: stopped by Ctrl-C before the first sample; {path} holds no data")
             break
+        except Exception:
+            with _sigint_deferred():
+                stream.close()  # what was recorded stays in the file, which says it did not complete
+            raise
         finally:
             if bar is not None:
                 bar.close()
         with _sigint_deferred() as sigint:
-            res.write_results_file(path, r, started_at=started, **common)
+            res.write_results_file(path, r, started_at=started, output_stride=stride, **common)
         if analysis == "quasi_static":
             motion = r
         if not r.completed:
@@ -262,9 +269,18 @@ def paper(out, duration_s: float | None = None, system_path=EXAMPLE_SYSTEM, work
 COLUMNS = ("case", "analysis", "quantity", "unit") + res.STATISTICS
 
 
+def _statistics(s):
+    """(statistics, window, note) of a stored run: those its file holds (computed from every macro
+    step), else (a run that died before writing them) from the time series the file holds."""
+    if all(q in s.statistics for q in res.QUANTITIES):
+        return ({q: {k: float(s.statistics[q][k]) for k in res.STATISTICS} for q in res.QUANTITIES},
+                s.statistics["_window"], s.statistics["_note"])
+    return res.run_statistics(s, s.ramp_s)
+
+
 def _rows(stored):
     for s in stored:
-        stats, _, _ = res.run_statistics(s, s.ramp_s)
+        stats, _, _ = _statistics(s)
         for quantity, values in stats.items():
             yield s, [s.case, s.analysis, quantity, res.QUANTITIES[quantity][0]] + [values[k] for k in res.STATISTICS]
 
@@ -295,12 +311,36 @@ def write_statistics(out, stored) -> list[Path]:
         notes = []
         for s, row in _rows([s for s in stored if s.case == case]):
             lines.append("| " + " | ".join(row[1:4] + [f"{v:.4g}" for v in row[4:]]) + " |")
-            _, window, note = res.run_statistics(s, s.ramp_s)
+            _, window, note = _statistics(s)
             status = "" if s.completed else f" INCOMPLETE: stopped at t = {s.stopped_at_s:g} s."
             notes.append(f"- {s.analysis}: {window}.{status}" + (f" {note}." if note else ""))
         lines += [""] + list(dict.fromkeys(notes)) + [""]
     md_path.write_text("\n".join(lines))
-    return [csv_path, md_path]
+    return [csv_path, md_path, write_runs(out, stored)]
+
+
+def write_runs(out, stored) -> Path:
+    """``runs.csv``: one row per run: whether it completed, where its record ends (s), why it stopped,
+    its macro steps, the wall time of its time loop (s) and the wall time per macro step (ms) in
+    total, in each simulator and in the master's own bookkeeping (``master``)."""
+    import csv
+
+    parts = list(dict.fromkeys(name for s in stored for name in s.wall_s if name != "total"))
+    path = Path(out) / "runs.csv"
+    with path.open("w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["case", "analysis", "completed", "record_end_s", "stop_reason", "macro_steps", "wall_time_s",
+                    "ms_per_step"] + [f"{p}_ms_per_step" for p in parts] + ["master_ms_per_step"])
+        for s in _order(stored):
+            steps = int(round(float(s.time_s[-1]) / float(s.attrs["macro_step_s"]))) if s.time_s.size else 0
+            total = s.wall_s.get("total", math.nan)
+            per_step = [1e3 * s.wall_s.get(p, math.nan) / steps if steps else math.nan for p in parts]
+            rest = 1e3 * (total - sum(v for k, v in s.wall_s.items() if k != "total")) / steps if steps else math.nan
+            w.writerow([s.case, s.analysis, s.completed, f"{float(s.time_s[-1]) if s.time_s.size else 0:g}",
+                        "" if s.completed else s.attrs.get("stop_reason", ""), steps, f"{total:.3f}",
+                        f"{1e3 * total / steps if steps else math.nan:.4f}"] + [f"{v:.4f}" for v in per_step]
+                       + [f"{rest:.4f}"])
+    return path
 
 
 def _welch_rad_s(x: np.ndarray, dt_s: float):

@@ -79,6 +79,15 @@ def test_paper_writes_the_statistics_tables_static_curves_and_figures(paper_out)
     assert all(math.isfinite(float(v)) for r in rows for v in r[4:])
     md = (paper_out / "statistics.md").read_text()
     assert "## waves" in md and "## waves_current" in md and md.count("| coupled | line1_tension | kN |") == 2
+    runs = list(csv.DictReader((paper_out / "runs.csv").open()))
+    assert [(r["case"], r["analysis"]) for r in runs] == [
+        (c, a) for c in ("waves", "waves_current") for a in ("quasi_static", "decoupled", "coupled")]
+    for r in runs:
+        assert r["completed"] == "True" and float(r["record_end_s"]) == pytest.approx(50.0)
+        assert int(r["macro_steps"]) == 500
+        parts = [float(r[k]) for k in r if k.endswith("_ms_per_step") and r[k] != "nan"]
+        # the parts (FMUs, master) add up to the loop's time per step
+        assert sum(parts) == pytest.approx(float(r["ms_per_step"]), rel=1e-3) and min(parts) > 0
     for name in ("tension_offset.csv", "restoring.csv", "tension_offset.png", "restoring.png"):
         assert (paper_out / "static" / name).stat().st_size > 0
     for case in ("waves", "waves_current"):
@@ -121,6 +130,9 @@ def test_an_interrupted_run_keeps_its_file_marked_incomplete(tmp_path, short_ram
     stats, _, note = run_statistics(r, r.ramp_s)
     assert all(math.isnan(v) for v in stats["surge"].values()) and "no record after the ramp" in note
     assert (tmp_path / "statistics.csv").exists()
+    runs = list(csv.DictReader((tmp_path / "runs.csv").open()))
+    assert len(runs) == 1 and runs[0]["completed"] == "False" and float(runs[0]["record_end_s"]) == 2.0
+    assert "KeyboardInterrupt" in runs[0]["stop_reason"]
 
 
 @pytest.mark.parametrize("argv, message", [
@@ -148,3 +160,51 @@ def test_a_bad_system_file_is_reported_before_anything_runs(tmp_path, capsys):
     assert main(["run", str(bad), "--analysis", "coupled", "--out", str(tmp_path / "out")]) == 2
     assert "environment.sea.hs_m = -1" in capsys.readouterr().err
     assert not (tmp_path / "out").exists()
+
+
+def _stream_samples(stream, n, n_lines=4):
+    for k in range(n):
+        t = 0.1 * k
+        stream.append(k, t, math.sin(t), 0.0, 0.0, np.full(n_lines, 1e6 + k), np.full((n_lines, 3), float(k)))
+
+
+def test_a_run_that_dies_keeps_its_record_up_to_the_last_flush(tmp_path):
+    from moorcosim.orchestrator.results import ResultsStream, start_results_file
+
+    path = tmp_path / "coupled_waves.h5"
+    start_results_file(path, system_toml="", system_path="x.toml", case="waves", analysis="coupled", ramp_s=0.0,
+                       duration_s=250.0, macro_step_s=0.1, started_at="2026-12-13T00:00:00+00:00")
+    stream = ResultsStream(path, 4, flush_every=1000)
+    _stream_samples(stream, 2500)   # then the process dies: no close, no final write
+    r = read_results(path)
+    assert not r.completed
+    assert r.time_s.shape == (2000,) and r.fairlead_m.shape == (2000, 4, 3)
+    assert r.stopped_at_s == pytest.approx(199.9) and "t = 199.9 s" in r.attrs["stop_reason"]
+    np.testing.assert_array_equal(r.fairlead_tension_N[:, 0], 1e6 + np.arange(2000))
+    stream.close()                  # or it closes: the rest is written too
+    assert read_results(path).time_s.shape == (2500,)
+
+
+def test_the_output_interval_thins_the_file_not_the_statistics(tmp_path):
+    from moorcosim.orchestrator.analyses import Results
+    from moorcosim.orchestrator.results import ResultsStream, start_results_file, write_results_file
+
+    n = 3001                        # 300 s at 0.1 s: a 0.1 s tension spike at t = 150.05 s
+    t = 0.1 * np.arange(n)
+    tension = np.full((n, 4), 1e6) + 1e5 * np.sin(0.5 * t)[:, None]
+    tension[1501, 0] = 3e6
+    results = Results("decoupled", "waves", None, t, np.sin(0.01 * t), 0 * t, 0 * t, tension, np.zeros((n, 4, 3)))
+    common = dict(system_toml="", system_path="x.toml", ramp_s=0.0, duration_s=300.0, macro_step_s=0.1,
+                  started_at="2026-12-13T00:00:00+00:00")
+    path = tmp_path / "decoupled_waves.h5"
+    start_results_file(path, case="waves", analysis="decoupled", **common)
+    stream = ResultsStream(path, 4, output_stride=5)
+    for k in range(n):
+        stream.append(k, t[k], 0.0, 0.0, 0.0, tension[k], np.zeros((4, 3)))
+    assert stream.written == 0 and len(stream._rows) == 601     # every fifth sample kept
+    write_results_file(path, results, output_stride=5, **common)
+    r = read_results(path)
+    assert r.completed and r.attrs["output_interval_s"] == pytest.approx(0.5)
+    np.testing.assert_allclose(r.time_s, t[::5])
+    assert 3e6 not in r.fairlead_tension_N[:, 0]                  # the spike falls between stored samples
+    assert r.statistics["line1_tension"]["max"] == pytest.approx(3e3)   # kN: found at the full rate

@@ -79,6 +79,7 @@ class DynamicLine:
         current = line.current
         self._own_water_constant = current is None or np.ptp(np.asarray(current.speed_m_s)) == 0.0
         self._own_water = None
+        self._own_nodes = None
 
     @property
     def time_s(self) -> float:
@@ -106,7 +107,12 @@ class DynamicLine:
         x = self.integrator.x
         water = None
         if water_velocity_m_s is not None or water_acceleration_m_s2 is not None:
-            node_u = self.line.current_at_nodes(x)
+            if self._own_water_constant:  # the own current at the nodes does not change with the shape
+                if self._own_nodes is None:
+                    self._own_nodes = self.line.current_at_nodes(x)
+                node_u = self._own_nodes.copy()
+            else:
+                node_u = self.line.current_at_nodes(x)
             node_a = np.zeros_like(node_u)
             k = self.water_nodes
             for name, given, target in (("water_velocity", water_velocity_m_s, node_u),
@@ -115,7 +121,8 @@ class DynamicLine:
                     values = np.asarray(given, dtype=float)
                     if values.shape != (k, 3):
                         raise InputError(name, values.shape, f"must have shape ({k}, 3)")
-                    check_finite(name, values)
+                    if not math.isfinite(values.sum()):  # one reduction; name the bad entry only then
+                        check_finite(name, values)
                     target[::-1][:k] = values  # fairlead first
             water = self.line.water_at_gauss(x, node_u, node_a)
         else:

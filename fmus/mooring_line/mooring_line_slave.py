@@ -32,8 +32,11 @@ class MooringLine(TableSlave):
         assert self._forces.stop - self._forces.start == 9
         self._slack = index("slack")
         if water_nodes:
-            self._water_u = [self.family(f"water_v{a}") for a in "xyz"]
-            self._water_a = [self.family(f"water_a{a}") for a in "xyz"]
+            # the x, y, z families of each water input follow one another in the table: one slice
+            # each, read as a (3, water_nodes) block
+            self._water_u = slice(self.family("water_vx").start, self.family("water_vz").stop)
+            self._water_a = slice(self.family("water_ax").start, self.family("water_az").stop)
+            assert self._water_u.stop - self._water_u.start == 3 * water_nodes == self._water_a.stop - self._water_a.start
             self._water_nodes_out = [self.family(f"water_node_{a}") for a in "xyz"]
         if node_outputs:
             self._nodes_out = [self.family(f"node_{a}") for a in "xyz"]
@@ -66,8 +69,8 @@ class MooringLine(TableSlave):
         real = self.real
         water_u = water_a = None
         if self.use_water:
-            water_u = np.column_stack([real[s] for s in self._water_u])
-            water_a = np.column_stack([real[s] for s in self._water_a])
+            water_u = real[self._water_u].reshape(3, self.water_nodes).T
+            water_a = real[self._water_a].reshape(3, self.water_nodes).T
         try:
             self.line.advance(step_s, real[self._fairlead], real[self._fairlead_velocity], water_u, water_a)
         except InputError as error:

@@ -82,6 +82,7 @@ class RodLine:
     def __init__(self, line_type: LineType, n_elements: int, anchor_m, rho_kg_m3: float, g_m_s2: float,
                  seabed: Seabed, current: CurrentProfile | None = None):
         self.n_elements = check_integer("n_elements", n_elements, 1, 10000)
+        self._gauss_interpolation = None  # built on first use by _node_to_gauss
         self.line_type = line_type
         self.anchor_m = np.array(check_finite("anchor", np.asarray(anchor_m, dtype=float), "m"))
         if self.anchor_m.shape != (3,):
@@ -199,10 +200,16 @@ class RodLine:
             acceleration = self._node_to_gauss(node_acceleration_m_s2)
         return velocity, acceleration
 
-    @staticmethod
-    def _node_to_gauss(node_values):
-        nv = np.asarray(node_values, dtype=float)
-        return (1.0 - GAUSS_XI)[None, :, None] * nv[:-1, None, :] + GAUSS_XI[None, :, None] * nv[1:, None, :]
+    def _node_to_gauss(self, node_values):
+        """(N+1, 3) node values -> (N, 4, 3) at the Gauss points, linear along each element:
+        (1 - xi) v_e + xi v_{e+1}, as one product with a (4N, N+1) interpolation matrix."""
+        if self._gauss_interpolation is None:
+            n = self.n_elements
+            g = np.zeros((n, len(GAUSS_XI), n + 1))
+            for e in range(n):
+                g[e, :, e], g[e, :, e + 1] = 1.0 - GAUSS_XI, GAUSS_XI
+            self._gauss_interpolation = g.reshape(n * len(GAUSS_XI), n + 1)
+        return (self._gauss_interpolation @ np.asarray(node_values, dtype=float)).reshape(self.n_elements, -1, 3)
 
     def current_at_nodes(self, x) -> np.ndarray:
         """(N+1, 3) the line's own steady current at the nodes' depth, m/s (zero without current)."""
