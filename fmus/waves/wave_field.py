@@ -28,9 +28,8 @@ The depth factors are evaluated in overflow-safe form (z' in [-h, 0], so every e
     sinh(k(z'+h)) / sinh(kh) = e^{kz'} (1 - e^{-2k(z'+h)}) / (1 - e^{-2kh})
     cosh(k(z'+h)) / cosh(kh) = e^{kz'} (1 + e^{-2k(z'+h)}) / (1 + e^{-2kh})
 
-with 1 - e^{-x} computed as -expm1(-x), which keeps full relative accuracy as kh -> 0 (in the
-kernel e^{-2k(z'+h)} is e^{-2kh} / e^{2kz'} wherever it is below e^{-1/2}, one exponential less,
-and a component with e^{kz'} < 1e-150 contributes nothing) (there the
+with 1 - e^{-x} computed as -expm1(-x), which keeps full relative accuracy as kh -> 0 (the
+kernel's numerators are e^{kz'} +- e^{-2kh} / e^{kz'}, with expm1 where 2k(z'+h) < 1/2) (there the
 ratios tend to 1/(kh), (z'+h)/h and 1, and a omega / (kh) -> a sqrt(g/h) stays finite).
 
 Points above the instantaneous surface (z > eta) are dry: zero velocity, acceleration and dynamic
@@ -50,6 +49,7 @@ from moorcosim.fmus.common.validation import InputError, check_finite, check_pos
 from .components import WaveComponents
 from .current import CurrentProfile
 from .dispersion import wavenumber
+from .vector_math import sincos
 
 __all__ = ["WaveField", "WaveKinematics"]
 
@@ -57,54 +57,60 @@ __all__ = ["WaveField", "WaveKinematics"]
 @njit(cache=True)
 def _kinematics_kernel(along, z, k, time_phase, amplitude, w_vel, w_acc, w_pressure, exp_2kh, h, r, cos_b, sin_b,
                        current_z, current_speed, cos_c, sin_c):
-    """The sums of the module docstring at n points in one pass per point (compiled).
+    """The sums of the module docstring at n points (compiled).
 
     along (n,): x cos b + y sin b, m; z (n,), m (>= -h); per component (m,): wavenumber k, the
     time part of the phase (phi - omega t) mod 2 pi, amplitude, the velocity, acceleration and
-    pressure weights with their depth denominators folded in and e^{-2kh}; ramp value r; wave
-    heading (cos b, sin b); the current profile's levels (L,) (increasing; L = 0: no current), speeds
-    and heading (cos, sin). Returns eta (n,), velocity (n, 3) (waves and current), acceleration
-    (n, 3), p_d (n,) and wet (n,) bool; dry points get zeros. Two loops over the components per
-    point: the first gives eta (and keeps cos, sin), which sets the Wheeler coordinate z' of the
-    second.
+    pressure weights with their depth denominators folded in, e^{-2kh}; ramp value r; wave heading (cos b,
+    sin b); the current profile's levels (L,) (increasing; L = 0: no current), speeds and heading
+    (cos, sin). Returns eta (n,), velocity (n, 3) (waves and current), acceleration (n, 3), p_d (n,)
+    and wet (n,) bool; dry points get zeros.
+
+    Per point, loops over the components: (1) cos and sin of the phase (vectorised,
+    :func:`.vector_math.sincos`), then eta, which sets the Wheeler coordinate z'; (2) the depth
+    factors 2 e^{-kh} cosh(k(z'+h)) = e^{kz'} + e^{-2kh} / e^{kz'} and the same with a minus for
+    sinh (the second term is <= the first; taken as 0 once e^{kz'} < 1e-150); where 2k(z'+h) < 1/2
+    (a point near the seabed in shallow water) the sinh factor is e^{kz'} (-expm1(-2k(z'+h)))
+    instead, which keeps its digits; (3) the weighted sums.
     """
     n, m = along.shape[0], k.shape[0]
     eta, p_d = np.zeros(n), np.zeros(n)
     velocity, acceleration = np.zeros((n, 3)), np.zeros((n, 3))
     wet = np.zeros(n, dtype=np.bool_)
     cos_t, sin_t = np.empty(m), np.empty(m)
+    cosh_t, sinh_t = np.empty(m), np.empty(m)
+    k_min = k.min() if m else 0.0
     for i in range(n):
+        a = along[i]
+        for j in range(m):
+            sin_t[j], cos_t[j] = sincos(k[j] * a + time_phase[j])
         e = 0.0
         for j in range(m):
-            theta = k[j] * along[i] + time_phase[j]
-            c, s = np.cos(theta), np.sin(theta)
-            cos_t[j], sin_t[j] = c, s
-            e += amplitude[j] * c
+            e += amplitude[j] * cos_t[j]
         e *= r
         eta[i] = e
         if not (z[i] <= e and e > -h):
             continue
         wet[i] = True
         zs = min(0.0, max(-h, (z[i] - e) * h / (h + e)))  # Wheeler-stretched z' in [-h, 0]
+        for j in range(m):
+            e1 = np.exp(k[j] * zs)                           # e^{k z'}
+            e2 = exp_2kh[j] / e1 if e1 > 1e-150 else 0.0     # e^{-k(z' + 2h)} <= e^{k z'}
+            cosh_t[j] = e1 + e2                              # 2 e^{-kh} cosh(k(z'+h))
+            sinh_t[j] = e1 - e2                              # 2 e^{-kh} sinh(k(z'+h))
+        if 2.0 * k_min * (zs + h) < 0.5:
+            for j in range(m):
+                q = -2.0 * (zs + h) * k[j]
+                if q > -0.5:
+                    sinh_t[j] = np.exp(zs * k[j]) * (-np.expm1(q))
         uh = uz = ah = az = pd = 0.0
         for j in range(m):
-            ekz = np.exp(zs * k[j])                          # e^{k z'}
-            if ekz < 1e-150:                                 # both parts < e^{kz'}: nothing left
-                continue
-            q = -2.0 * (zs + h) * k[j]                       # -2 k (z' + h) <= 0
-            if q < -0.5:   # e^q = e^{-2kh} / e^{2kz'}: no second exp; 1 - e^q >= 0.39, no cancellation
-                eq = exp_2kh[j] / (ekz * ekz)
-                cosh_part = ekz * (1.0 + eq)                 # 2 e^{-kh} cosh(k(z'+h))
-                sinh_part = ekz * (1.0 - eq)                 # 2 e^{-kh} sinh(k(z'+h))
-            else:
-                cosh_part = ekz * (1.0 + np.exp(q))
-                sinh_part = ekz * (-np.expm1(q))
-            c, s = cos_t[j], sin_t[j]
-            uh += w_vel[j] * cosh_part * c
-            pd += w_pressure[j] * cosh_part * c
-            ah += w_acc[j] * cosh_part * s
-            uz += w_vel[j] * sinh_part * s
-            az -= w_acc[j] * sinh_part * c
+            c, s, ch, sh = cos_t[j], sin_t[j], cosh_t[j], sinh_t[j]
+            uh += w_vel[j] * ch * c
+            pd += w_pressure[j] * ch * c
+            ah += w_acc[j] * ch * s
+            uz += w_vel[j] * sh * s
+            az -= w_acc[j] * sh * c
         current = np.interp(z[i], current_z, current_speed) if current_z.shape[0] else 0.0
         velocity[i, 0] = r * uh * cos_b + current * cos_c
         velocity[i, 1] = r * uh * sin_b + current * sin_c
@@ -114,6 +120,7 @@ def _kinematics_kernel(along, z, k, time_phase, amplitude, w_vel, w_acc, w_press
         acceleration[i, 2] = r * az
         p_d[i] = r * pd
     return eta, velocity, acceleration, p_d, wet
+
 
 SEABED_TOLERANCE_M = 1e-9      # points this far below the seabed are treated as on it (rounding)
 _DISPERSION_RTOL = 1e-9        # components' wavenumbers must satisfy the dispersion relation
