@@ -1,4 +1,6 @@
 """Every exported FMU: validate_fmu clean, units, descriptions, default experiment, docs in sync."""
+import subprocess
+import sys
 import zipfile
 from pathlib import Path
 from xml.etree import ElementTree
@@ -89,12 +91,21 @@ def test_each_fmu_bundles_the_whole_physics_package(fmu_dir):
 
 def test_build_again_after_running_an_fmu_in_the_same_process(fmu_dir, tmp_path):
     # a running FMU puts its extracted resources (with its own copy of each slave module) on
-    # sys.path; building again must still read the package's slave sources
-    from moorcosim.orchestrator.build import build_fmus
-    from moorcosim.orchestrator.fmu_hosts import FmpyHost
-
-    host = FmpyHost(fmu_dir / "Waves.fmu")
-    host.step(0.1)
-    host.close()
-    for path in build_fmus(tmp_path):
+    # sys.path; building again in that process must still read the package's slave sources. Run in
+    # a fresh process: the test process has run FMUs before pythonfmu's builder was imported.
+    script = f"""
+from pythonfmu import FmuBuilder
+from moorcosim.orchestrator.build import build_fmus
+from moorcosim.orchestrator.fmu_hosts import FmpyHost
+host = FmpyHost({str(fmu_dir / "Waves.fmu")!r})
+host.step(0.1)
+host.close()
+for path in build_fmus({str(tmp_path)!r}):
+    print(path)
+"""
+    done = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    built = [Path(line) for line in done.stdout.split()]
+    assert sorted(p.name for p in built) == ["Hull.fmu", "MooringLine.fmu", "Waves.fmu"]
+    for path in built:
         assert validate_fmu(str(path)) == []

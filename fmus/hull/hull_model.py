@@ -1,8 +1,8 @@
 """The spar as a 6-DOF rigid body under gravity, water loads and fairlead forces.
 
 :class:`HullModel` gives the state derivative dy/dt (12,) of :mod:`.rigid_body` for held inputs and
-advances the state with fourth-order Runge-Kutta (:func:`.rigid_body.integrate`, steps of at most
-``max_step_s``, 0.1 s in the reference case). Loads, earth frame, about the CG:
+advances the state with fourth-order Runge-Kutta (equal steps of at most ``max_step_s``, 0.1 s in
+the reference case); both are evaluated by the compiled kernels of :mod:`.hull_kernels`. Loads, earth frame, about the CG:
 
 * gravity -m g ez at the CG;
 * water loads of :class:`.morison_strips.MorisonHull` (hydrostatics of the displaced geometry,
@@ -26,9 +26,10 @@ import numpy as np
 
 from moorcosim.fmus.common.validation import InputError, check_finite, check_integer, check_positive
 
+from . import hull_kernels as kernels
 from .morison_strips import HullStateError, HydroLoads, MorisonHull
-from .rigid_body import (EULER, OMEGA, POSITION, STATE_SIZE, VELOCITY, euler_rate_matrix, euler_rates, integrate,
-                         rotation_entries, rotation_matrix, solve_accelerations)
+from .rigid_body import (EULER, OMEGA, POSITION, STATE_SIZE, VELOCITY, euler_rate_matrix, euler_rates,
+                         rotation_entries, rotation_matrix)
 from .spar import Spar
 
 __all__ = ["HullModel", "HullOutputs", "WaterKinematics"]
@@ -191,54 +192,25 @@ class HullModel:
                 check_finite(name, np.asarray(value, dtype=float), unit)
         return forces
 
-    def _right_hand_side(self, water: WaterKinematics, forces: np.ndarray):
-        """The derivative function y -> dy/dt (12,) for inputs held at these values (Python floats
-        for everything of size 3; numpy over the strips only)."""
+    def _held(self, water: WaterKinematics, forces: np.ndarray) -> tuple:
+        """The arguments of :func:`.hull_kernels.state_derivative` after the state, for inputs held at
+        these values: the water (:meth:`.morison_strips.MorisonHull.hold`), mass, inertia, seabed, the
+        sum of the fairlead forces plus the weight (N) and C = sum_j b_j F_j^T (N m)."""
         held = self.hydro.hold(water.velocity_m_s[1:], water.acceleration_m_s2[1:], water.velocity_m_s[0],
                                water.acceleration_m_s2[0], water.dynamic_pressure_Pa[0], water.elevation_m[-1])
-        tfx, tfy, tfz = forces.sum(axis=0).tolist()
-        tfz -= self._mass * self.g_m_s2                                       # plus the weight at the CG
-        # sum_j (R b_j) x F_j = eps_ikl (R C)_kl with C = sum_j b_j F_j^T (held)
-        (c00, c01, c02), (c10, c11, c12), (c20, c21, c22) = (self._fairleads_body.T @ forces).tolist()
-        mass = self._mass
-        i0, i1, i2 = self._inertia_body.tolist()
-        hydro, seabed_z, keel_s = self.hydro, -self.depth_m, self.spar.keel_body_z_m
+        total = forces.sum(axis=0) + self._weight
+        return (self.hydro.kernel_parameters, self.hydro._unit, *held, self._mass, self._inertia_body,
+                -self.depth_m, total, self._fairleads_body.T @ forces)
 
-        def derivative(y: np.ndarray) -> np.ndarray:
-            x0, x1, x2, v0, v1, v2, phi, theta, psi, p, q, r = y.tolist()
-            r00, r01, r02, r10, r11, r12, r20, r21, r22 = rotation_entries(phi, theta, psi)
-            if x2 + keel_s * r22 <= seabed_z:
-                raise HullStateError(f"keel at z = {x2 + keel_s * r22:.6g} m is on or below the seabed "
-                                     f"z = {seabed_z:.6g} m")
-            omega_e = (r00 * p + r01 * q + r02 * r, r10 * p + r11 * q + r12 * r, r20 * p + r21 * q + r22 * r)
-            (fx, fy, fz), (mx, my, mz), added, _ = hydro.held_loads(held, x2, (r02, r12, r22), (v0, v1, v2), omega_e)
-            g00, g01, g02 = r00 * c00 + r01 * c10 + r02 * c20, r00 * c01 + r01 * c11 + r02 * c21, \
-                r00 * c02 + r01 * c12 + r02 * c22
-            g10, g11, g12 = r10 * c00 + r11 * c10 + r12 * c20, r10 * c01 + r11 * c11 + r12 * c21, \
-                r10 * c02 + r11 * c12 + r12 * c22
-            g20, g21, g22 = r20 * c00 + r21 * c10 + r22 * c20, r20 * c01 + r21 * c11 + r22 * c21, \
-                r20 * c02 + r21 * c12 + r22 * c22
-            force = (fx + tfx, fy + tfy, fz + tfz)
-            moment = (mx + g12 - g21, my + g20 - g02, mz + g01 - g10)
-            # I_e = R diag(I_b) R^T
-            a00, a01, a02 = r00 * i0, r01 * i1, r02 * i2
-            a10, a11, a12 = r10 * i0, r11 * i1, r12 * i2
-            a20, a21, a22 = r20 * i0, r21 * i1, r22 * i2
-            e01 = a00 * r10 + a01 * r11 + a02 * r12
-            e02 = a00 * r20 + a01 * r21 + a02 * r22
-            e12 = a10 * r20 + a11 * r21 + a12 * r22
-            inertia_earth = [a00 * r00 + a01 * r01 + a02 * r02, e01, e02,
-                             e01, a10 * r10 + a11 * r11 + a12 * r12, e12,
-                             e02, e12, a20 * r20 + a21 * r21 + a22 * r22]
-            dv, alpha = solve_accelerations(mass, inertia_earth, added, force, moment, omega_e)
-            al0, al1, al2 = alpha.tolist()
-            cf, sf, ct = math.cos(phi), math.sin(phi), math.cos(theta)
-            c = q * sf + r * cf
-            return np.array([v0, v1, v2, dv[0], dv[1], dv[2], p + c * math.tan(theta), q * cf - r * sf, c / ct,
-                             r00 * al0 + r10 * al1 + r20 * al2, r01 * al0 + r11 * al1 + r21 * al2,
-                             r02 * al0 + r12 * al1 + r22 * al2])
-
-        return derivative
+    def _raise_state_error(self, state, surface_z: float) -> None:
+        """The HullStateError of a state the kernels refused (their status names no numbers)."""
+        x2, phi, theta, psi = float(state[2]), float(state[6]), float(state[7]), float(state[8])
+        r22 = rotation_entries(phi, theta, psi)[8]
+        keel_z = x2 + self.spar.keel_body_z_m * r22
+        if keel_z <= -self.depth_m:
+            raise HullStateError(f"keel at z = {keel_z:.6g} m is on or below the seabed z = {-self.depth_m:.6g} m")
+        self.hydro.checked_length(r22, keel_z, surface_z)  # raises: tilted or out of the water
+        raise HullStateError("the hull left the model's range")  # pragma: no cover - statuses are the above
 
     def derivative(self, state, water: WaterKinematics | None = None, fairlead_forces_N=None) -> np.ndarray:
         """dy/dt (12,) of the state (12,) for water kinematics and fairlead forces (k, 3), N, earth frame
@@ -246,7 +218,11 @@ class HullModel:
         water = self.still_water() if water is None else water
         forces = np.zeros((self.n_fairleads, 3)) if fairlead_forces_N is None else fairlead_forces_N
         forces = self.check_inputs(water, forces)
-        return self._right_hand_side(water, forces)(np.asarray(state, dtype=float))
+        y = np.asarray(state, dtype=float)
+        dy = np.empty(STATE_SIZE)
+        if kernels.state_derivative(y, *self._held(water, forces), dy) != kernels.OK:
+            self._raise_state_error(y, float(water.elevation_m[-1]))
+        return dy
 
     def loads(self, state, water: WaterKinematics | None = None) -> HydroLoads:
         """The water loads (:class:`.morison_strips.HydroLoads`) in the state (12,) (default still water)."""
@@ -268,8 +244,10 @@ class HullModel:
         water = self.still_water() if water is None else water
         forces = np.zeros((self.n_fairleads, 3)) if fairlead_forces_N is None else fairlead_forces_N
         forces = self.check_inputs(water, forces)
-        y = integrate(self._right_hand_side(water, forces), np.asarray(state, dtype=float), duration_s,
-                      self.max_step_s)
+        n = max(1, int(math.ceil(duration_s / self.max_step_s - 1e-9)))   # equal steps of at most max_step_s
+        status, y = kernels.advance_rk4(np.asarray(state, dtype=float), duration_s, n, *self._held(water, forces))
+        if status != kernels.OK:
+            self._raise_state_error(y, float(water.elevation_m[-1]))
         if not np.all(np.isfinite(y)):
             raise HullStateError("the hull state became non-finite")
         return y

@@ -51,6 +51,7 @@ from typing import NamedTuple
 
 import numpy as np
 
+from . import hull_kernels as kernels
 from .spar import Spar
 
 __all__ = ["MorisonHull", "HydroLoads", "HeldWater", "HullStateError", "submerged_cylinder", "MAX_TILT_RAD"]
@@ -115,9 +116,7 @@ class MorisonHull:
         self._rho_g = rho * g
         self._unit = (np.arange(self.n_strips) + 0.5) / self.n_strips    # strip centres / L
         self._weights = np.vstack([np.ones(self.n_strips), self._unit])     # (2, n): sums and first moments
-        self._weights_t = np.ascontiguousarray(self._weights.T)            # (n, 2)
         self._sigma_points = np.full(self.n_strips + 1, float(spar.keel_body_z_m))   # scratch, keel first
-        self._velocity_buffer = np.hstack([np.zeros((self.n_strips, 3)), self._weights_t])
         self._keel_z = spar.keel_body_z_m                              # sigma of the keel, m (< 0)
         self._radius = spar.radius_m
         self._area = area
@@ -129,6 +128,15 @@ class MorisonHull:
         self._rho_g_area = rho * g * area                               # N/m
         self._rho_g_inertia = rho * g * spar.section_inertia_m4         # N m
         self._min_cos_tilt = math.cos(MAX_TILT_RAD)
+        #: the same numbers as the compiled loads take them (order: hull_kernels' parameter indices)
+        self.kernel_parameters = np.zeros(kernels.N_HYDRO_PARAMETERS)
+        for index, value in ((kernels.KEEL_S, self._keel_z), (kernels.RADIUS, self._radius),
+                             (kernels.MIN_COS_TILT, self._min_cos_tilt), (kernels.C_DRAG, self._c_drag),
+                             (kernels.C_INERTIA, self._c_inertia), (kernels.RHO_G_AREA, self._rho_g_area),
+                             (kernels.MA, self._ma), (kernels.RHO_G_INERTIA, self._rho_g_inertia),
+                             (kernels.RHO_G, self._rho_g), (kernels.AREA, self._area), (kernels.A33, self._a33),
+                             (kernels.C_KEEL_DRAG, self._c_keel_drag)):
+            self.kernel_parameters[index] = value
 
     @property
     def keel_added_mass_kg(self) -> float:
@@ -167,19 +175,17 @@ class MorisonHull:
 
     def hold(self, strip_velocity_m_s, strip_acceleration_m_s2, keel_velocity_m_s, keel_acceleration_m_s2,
              keel_dynamic_pressure_Pa, surface_z_m: float) -> "HeldWater":
-        """The water inputs, held over a step, in the form :meth:`held_loads` uses.
+        """The water inputs, held over a step, in the form the compiled loads use.
 
         strip_velocity_m_s, strip_acceleration_m_s2: (n, 3) water at the strip centres (keel up);
         keel_velocity_m_s, keel_acceleration_m_s2: (3,), keel_dynamic_pressure_Pa: water at the keel
         centre; surface_z_m: eta at the hull. Earth frame, SI.
         """
-        velocity = self._velocity_buffer.copy()                       # (n, 5): u_i, 1, (i - 1/2)/n
-        velocity[:, :3] = strip_velocity_m_s
         # sums over strips of a_i and of (i - 1/2)/n a_i: the inertia term is linear in the held a_i
-        a_sum, a_unit_sum = (self._weights @ strip_acceleration_m_s2).tolist()
-        return HeldWater(velocity, a_sum, a_unit_sum, np.asarray(keel_velocity_m_s, dtype=float).tolist(),
-                         np.asarray(keel_acceleration_m_s2, dtype=float).tolist(), float(keel_dynamic_pressure_Pa),
-                         float(surface_z_m))
+        a_sum, a_unit_sum = self._weights @ strip_acceleration_m_s2
+        return HeldWater(np.ascontiguousarray(strip_velocity_m_s, dtype=float), a_sum, a_unit_sum,
+                         np.array(keel_velocity_m_s, dtype=float), np.array(keel_acceleration_m_s2, dtype=float),
+                         float(keel_dynamic_pressure_Pa), float(surface_z_m))
 
     def loads(self, position_m, rotation, velocity_m_s, omega_earth_rad_s, strip_velocity_m_s,
               strip_acceleration_m_s2, keel_velocity_m_s, keel_acceleration_m_s2, keel_dynamic_pressure_Pa,
@@ -191,100 +197,25 @@ class MorisonHull:
         """
         held = self.hold(strip_velocity_m_s, strip_acceleration_m_s2, keel_velocity_m_s, keel_acceleration_m_s2,
                          keel_dynamic_pressure_Pa, surface_z_m)
-        axis = [float(rotation[k][2]) for k in range(3)]
-        values = self.held_loads(held, float(position_m[2]), axis, [float(c) for c in velocity_m_s],
-                                 [float(c) for c in omega_earth_rad_s])
-        force, moment, added, length = values
-        return HydroLoads(np.array(force), np.array(moment), np.array(added).reshape(6, 6), length)
-
-    def held_loads(self, held: "HeldWater", cg_z: float, axis, velocity, omega_e):
-        """Fast core of :meth:`loads` on Python floats: cg_z (m), axis e (3 floats), CG velocity v (3, m/s),
-        omega_e (3, rad/s). Returns (force (3 floats), moment (3 floats), added mass (36 floats, row-major),
-        wetted length)."""
-        ex, ey, ez = axis
-        vx, vy, vz = velocity
-        wx, wy, wz = omega_e
-        keel_s = self._keel_z
-        keel_z = cg_z + keel_s * ez
-        length = self.checked_length(ez, keel_z, held.surface_z)
-        ds = length / self.n_strips
-        # P = I - e e^T
-        pxx, pyy, pzz = 1.0 - ex * ex, 1.0 - ey * ey, 1.0 - ez * ez
-        pxy, pxz, pyz = -ex * ey, -ex * ez, -ey * ez
-        # omega x e (normal to e) and the normal part of v
-        bx, by, bz = wy * ez - wz * ey, wz * ex - wx * ez, wx * ey - wy * ex
-        ve = vx * ex + vy * ey + vz * ez
-        nx, ny, nz = vx - ve * ex, vy - ve * ey, vz - ve * ez
-        # relative normal velocity of strip i: P u_i - (P v + sigma_i omega x e), sigma_i = keel_s + L unit_i
-        # [u_i, 1, unit_i] @ [[P], [-(P v + keel_s b)], [-L b]]
-        u_rel_n = held.strip_velocity @ np.array([pxx, pxy, pxz, pxy, pyy, pyz, pxz, pyz, pzz,
-                                                  -nx - keel_s * bx, -ny - keel_s * by, -nz - keel_s * bz,
-                                                  -length * bx, -length * by, -length * bz]).reshape(5, 3)
-        speed = np.sqrt(np.einsum("ij,ij->i", u_rel_n, u_rel_n))
-        (d0x, d0y, d0z), (d1x, d1y, d1z) = (self._weights @ (speed[:, None] * u_rel_n)).tolist()
-        # sums over the strips: force = sum dF_i, first = sum sigma_i dF_i (drag and water inertia)
-        cd = self._c_drag * ds
-        ci = self._c_inertia * ds
-        (a0x, a0y, a0z), (a1x, a1y, a1z) = held.a_sum, held.a_unit_sum
-        a0e = a0x * ex + a0y * ey + a0z * ez
-        a1e = a1x * ex + a1y * ey + a1z * ez
-        f0x, f0y, f0z = (cd * d0x + ci * (a0x - a0e * ex), cd * d0y + ci * (a0y - a0e * ey),
-                         cd * d0z + ci * (a0z - a0e * ez))
-        f1x, f1y, f1z = (cd * d1x + ci * (a1x - a1e * ex), cd * d1y + ci * (a1y - a1e * ey),
-                         cd * d1z + ci * (a1z - a1e * ez))
-        fx, fy, fz = f0x, f0y, f0z
-        gx, gy, gz = keel_s * f0x + length * f1x, keel_s * f0y + length * f1y, keel_s * f0z + length * f1z
-        # exact integrals over the wetted length: lateral hydrostatic pressure and centripetal added mass
-        s_top = keel_s + length
-        s1 = 0.5 * (s_top * s_top - keel_s * keel_s)
-        s2 = (s_top ** 3 - keel_s ** 3) / 3.0
-        hl, hs = self._rho_g_area * length, self._rho_g_area * s1          # times P ez = (pxz, pyz, pzz)
-        we = wx * ex + wy * ey + wz * ez
-        cx, cy, cz = (wx - we * ex) * we, (wy - we * ey) * we, (wz - we * ez) * we   # P (omega x (omega x e))
-        m1, m2 = self._ma * s1, self._ma * s2
-        fx += hl * pxz - m1 * cx
-        fy += hl * pyz - m1 * cy
-        fz += hl * pzz - m1 * cz
-        gx += hs * pxz - m2 * cx
-        gy += hs * pyz - m2 * cy
-        gz += hs * pzz - m2 * cz
-        # moment e x g, plus the waterplane moment rho g I (1 + tan^2 / 2) (e x ez)
-        wp = self._rho_g_inertia * (1.0 + 0.5 * pzz / (ez * ez))
-        mx = ey * gz - ez * gy + wp * ey
-        my = ez * gx - ex * gz - wp * ex
-        mz = ex * gy - ey * gx
-        # keel disc along the axis
-        (ukx, uky, ukz), (akx, aky, akz) = held.keel_velocity, held.keel_acceleration
-        w_rel = (ukx - vx - keel_s * bx) * ex + (uky - vy - keel_s * by) * ey + (ukz - vz - keel_s * bz) * ez
-        a33 = self._a33
-        f_keel = ((-self._rho_g * keel_z + held.keel_pressure) * self._area
-                  + a33 * (akx * ex + aky * ey + akz * ez)
-                  + self._c_keel_drag * abs(w_rel) * w_rel
-                  - a33 * keel_s * (we * we - (wx * wx + wy * wy + wz * wz)))
-        fx += f_keel * ex
-        fy += f_keel * ey
-        fz += f_keel * ez
-        # added mass [[A_tt, A_tr], [A_rt, A_rr]], exact integrals over the wetted length
-        ml, k = self._ma * length, a33 - self._ma * length
-        txx, tyy, tzz = ml + k * ex * ex, ml + k * ey * ey, ml + k * ez * ez
-        txy, txz, tyz = k * ex * ey, k * ex * ez, k * ey * ez
-        ux, uy, uz = m1 * ex, m1 * ey, m1 * ez                               # m1 [e]x entries
-        added = [txx, txy, txz, 0.0, uz, -uy,
-                 txy, tyy, tyz, -uz, 0.0, ux,
-                 txz, tyz, tzz, uy, -ux, 0.0,
-                 0.0, -uz, uy, m2 * pxx, m2 * pxy, m2 * pxz,
-                 uz, 0.0, -ux, m2 * pxy, m2 * pyy, m2 * pyz,
-                 -uy, ux, 0.0, m2 * pxz, m2 * pyz, m2 * pzz]
-        return (fx, fy, fz), (mx, my, mz), added, length
+        force, moment, added = np.empty(3), np.empty(3), np.empty((6, 6))
+        status, length = kernels.water_loads(self.kernel_parameters, self._unit, *held, float(position_m[2]),
+                                             *(float(rotation[k][2]) for k in range(3)),
+                                             *(float(c) for c in velocity_m_s), *(float(c) for c in omega_earth_rad_s),
+                                             force, moment, added)
+        if status != kernels.OK:  # raises HullStateError, naming the numbers
+            self.checked_length(float(rotation[2][2]), float(position_m[2]) + self._keel_z * float(rotation[2][2]),
+                                held.surface_z)
+        return HydroLoads(force, moment, added, length)
 
 
 class HeldWater(NamedTuple):
-    """Water inputs held over a step (:meth:`MorisonHull.hold`)."""
+    """Water inputs held over a step (:meth:`MorisonHull.hold`), in the argument order of
+    :func:`.hull_kernels.water_loads`."""
 
-    strip_velocity: np.ndarray      # (n, 5): water velocity u_i (m/s), then 1 and (i - 1/2)/n
-    a_sum: list                     # sum_i a_i, m/s2
-    a_unit_sum: list                # sum_i (i - 1/2)/n a_i, m/s2
-    keel_velocity: list             # (3,) m/s
-    keel_acceleration: list         # (3,) m/s2
+    strip_velocity: np.ndarray      # (n, 3): water velocity u_i at the strip centres, m/s
+    a_sum: np.ndarray               # (3,) sum_i a_i, m/s2
+    a_unit_sum: np.ndarray          # (3,) sum_i (i - 1/2)/n a_i, m/s2
+    keel_velocity: np.ndarray       # (3,) m/s
+    keel_acceleration: np.ndarray   # (3,) m/s2
     keel_pressure: float            # Pa
     surface_z: float                # m

@@ -1,4 +1,4 @@
-"""6-DOF rigid-body kinematics and dynamics, and the fourth-order Runge-Kutta stepper.
+"""6-DOF rigid-body kinematics and dynamics (the compiled evaluation: :mod:`.hull_kernels`).
 
 State (12,), SI units (``docs/conventions.md``)::
 
@@ -27,13 +27,13 @@ equation I_b domega/dt + omega x I_b omega = M_b rotated by R, plus the added-ma
 from __future__ import annotations
 
 import math
-from typing import Callable
 
 import numpy as np
-from scipy.linalg.lapack import dgesv as _dgesv
+
+from .hull_kernels import accelerations, rotation_entries
 
 __all__ = ["STATE_SIZE", "POSITION", "VELOCITY", "EULER", "OMEGA", "rotation_matrix", "euler_rate_matrix",
-           "euler_rates", "rotation_entries", "skew", "solve_accelerations", "rk4_step", "integrate"]
+           "euler_rates", "rotation_entries", "skew", "solve_accelerations"]
 
 STATE_SIZE = 12
 POSITION, VELOCITY, EULER, OMEGA = slice(0, 3), slice(3, 6), slice(6, 9), slice(9, 12)
@@ -66,70 +66,16 @@ def skew(v) -> np.ndarray:
     return np.array([[0.0, -v[2], v[1]], [v[2], 0.0, -v[0]], [-v[1], v[0], 0.0]])
 
 
-def rotation_entries(phi: float, theta: float, psi: float) -> list:
-    """The 9 entries of R (row-major) as Python floats, for Euler angles in rad (fast path of rotation_matrix)."""
-    cf, sf = math.cos(phi), math.sin(phi)
-    ct, st = math.cos(theta), math.sin(theta)
-    cp, sp = math.cos(psi), math.sin(psi)
-    return [cp * ct, cp * st * sf - sp * cf, cp * st * cf + sp * sf,
-            sp * ct, sp * st * sf + cp * cf, sp * st * cf - cp * sf,
-            -st, ct * sf, ct * cf]
-
-
 def solve_accelerations(mass_kg: float, inertia_earth_kg_m2, added_mass, force_N, moment_Nm, omega_earth_rad_s):
     """Solve the Newton-Euler equations with added mass (module docstring) for (dv/dt, alpha).
 
-    mass_kg: m; inertia_earth_kg_m2: I_e about the CG, (3, 3) or its 9 entries row-major;
-    added_mass: A, (6, 6) or its 36 entries row-major, [dv/dt, alpha] ordering, earth frame (kg,
-    kg m, kg m2 blocks); force_N (3,), moment_Nm (3,) about the CG, earth frame; omega_earth_rad_s
-    (3,). Returns dv/dt (3,) m/s2 and alpha (3,) rad/s2, earth frame, as numpy arrays.
-    (LAPACK dgesv, LU with partial pivoting, on the full 6x6 matrix.)
+    mass_kg: m; inertia_earth_kg_m2: I_e about the CG, (3, 3); added_mass: A, (6, 6), [dv/dt,
+    alpha] ordering, earth frame (kg, kg m, kg m2 blocks); force_N (3,), moment_Nm (3,) about the
+    CG, earth frame; omega_earth_rad_s (3,). Returns dv/dt (3,) m/s2 and alpha (3,) rad/s2, earth
+    frame (:func:`.hull_kernels.accelerations`; LinAlgError for a singular mass matrix).
     """
-    lhs = np.ravel(added_mass).tolist() if isinstance(added_mass, np.ndarray) else list(added_mass)
-    ie = np.ravel(inertia_earth_kg_m2).tolist() if isinstance(inertia_earth_kg_m2, np.ndarray) \
-        else list(inertia_earth_kg_m2)
-    lhs[0] += mass_kg
-    lhs[7] += mass_kg
-    lhs[14] += mass_kg
-    lhs[21] += ie[0]
-    lhs[22] += ie[1]
-    lhs[23] += ie[2]
-    lhs[27] += ie[3]
-    lhs[28] += ie[4]
-    lhs[29] += ie[5]
-    lhs[33] += ie[6]
-    lhs[34] += ie[7]
-    lhs[35] += ie[8]
     wx, wy, wz = (float(c) for c in omega_earth_rad_s)
-    hx = ie[0] * wx + ie[1] * wy + ie[2] * wz
-    hy = ie[3] * wx + ie[4] * wy + ie[5] * wz
-    hz = ie[6] * wx + ie[7] * wy + ie[8] * wz
-    fx, fy, fz = force_N
-    mx, my, mz = moment_Nm
-    rhs = np.array([fx, fy, fz, mx - (wy * hz - wz * hy), my - (wz * hx - wx * hz), mz - (wx * hy - wy * hx)])
-    _, _, acc, info = _dgesv(np.array(lhs).reshape(6, 6), rhs)
-    if info != 0:
-        raise np.linalg.LinAlgError(f"singular mass matrix (LAPACK dgesv info = {info})")
+    acc = accelerations(float(mass_kg), np.asarray(inertia_earth_kg_m2, dtype=float).reshape(3, 3),
+                        np.asarray(added_mass, dtype=float).reshape(6, 6), np.asarray(force_N, dtype=float),
+                        np.asarray(moment_Nm, dtype=float), wx, wy, wz)
     return acc[:3], acc[3:]
-
-
-def rk4_step(derivative: Callable[[np.ndarray], np.ndarray], y: np.ndarray, h_s: float) -> np.ndarray:
-    """One classical fourth-order Runge-Kutta step of length h_s for the autonomous dy/dt = f(y).
-
-    (The hull's right-hand side has no explicit time dependence: its inputs are held over a step.)
-    """
-    k1 = derivative(y)
-    k2 = derivative(y + 0.5 * h_s * k1)
-    k3 = derivative(y + 0.5 * h_s * k2)
-    k4 = derivative(y + h_s * k3)
-    return y + (h_s / 6.0) * (k1 + 2.0 * (k2 + k3) + k4)
-
-
-def integrate(derivative: Callable[[np.ndarray], np.ndarray], y: np.ndarray, duration_s: float,
-              max_step_s: float) -> np.ndarray:
-    """Advance y by duration_s in n = ceil(duration_s / max_step_s) equal RK4 steps (n = 1 when they are equal)."""
-    n = max(1, int(np.ceil(duration_s / max_step_s - 1e-9)))
-    h = duration_s / n
-    for _ in range(n):
-        y = rk4_step(derivative, y, h)
-    return y

@@ -1,0 +1,245 @@
+"""Compiled (numba) cores of the hull: the water loads, the Newton-Euler solve, dy/dt and RK4.
+
+The equations are those of :mod:`.morison_strips` (water loads over the wetted length),
+:mod:`.rigid_body` (Newton-Euler with the added mass on the left) and :mod:`.hull_model` (loads
+on the body, state derivative); this module only evaluates them, on floats and small arrays, for
+speed (a 0.1 s hull step makes 4 Runge-Kutta stages, each a full load evaluation).
+
+numba cannot format exception messages, so the kernels return a status instead of raising:
+``OK``, ``TILTED`` (the axis tilts beyond the model's limit), ``DRY`` (the waterline reaches the
+keel) or ``ON_SEABED`` (the keel touches the seabed); the Python callers raise
+:class:`.morison_strips.HullStateError` with the numbers.
+
+Parameter vector of the water loads (``hydro``, built by ``MorisonHull.kernel_parameters``), by
+index: ``KEEL_S`` sigma of the keel from the CG along the axis (m, < 0), ``RADIUS`` (m),
+``MIN_COS_TILT``, ``C_DRAG`` 0.5 rho Cd D (kg/m2), ``C_INERTIA`` (1 + Ca) rho A (kg/m),
+``RHO_G_AREA`` rho g A (N/m), ``MA`` Ca rho A (kg/m), ``RHO_G_INERTIA`` rho g pi R^4/4 (N m),
+``RHO_G`` (N/m3), ``AREA`` (m2), ``A33`` keel-disc added mass (kg), ``C_KEEL_DRAG``
+0.5 rho Cd_heave A (kg/m).
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+OK, TILTED, DRY, ON_SEABED = 0, 1, 2, 3
+(KEEL_S, RADIUS, MIN_COS_TILT, C_DRAG, C_INERTIA, RHO_G_AREA, MA, RHO_G_INERTIA, RHO_G, AREA, A33,
+ C_KEEL_DRAG) = range(12)
+N_HYDRO_PARAMETERS = 12
+
+
+@njit(cache=True)
+def rotation_entries(phi, theta, psi):
+    """The 9 entries of R = Rz(psi) Ry(theta) Rx(phi), row-major, for Euler angles in rad."""
+    cf, sf = math.cos(phi), math.sin(phi)
+    ct, st = math.cos(theta), math.sin(theta)
+    cp, sp = math.cos(psi), math.sin(psi)
+    return (cp * ct, cp * st * sf - sp * cf, cp * st * cf + sp * sf,
+            sp * ct, sp * st * sf + cp * cf, sp * st * cf - cp * sf,
+            -st, ct * sf, ct * cf)
+
+
+@njit(cache=True)
+def wetted_length(hydro, cz, keel_z, surface_z):
+    """(status, L): L = (surface_z - keel_z) / cz (m) for e_z = cz and keel and surface heights in m;
+    TILTED below the model's cos(tilt), DRY when the plane cut reaches the keel disc."""
+    if cz < hydro[MIN_COS_TILT]:
+        return TILTED, 0.0
+    length = (surface_z - keel_z) / cz
+    tan_tilt = math.sqrt(max(0.0, 1.0 - cz * cz)) / cz
+    if length <= hydro[RADIUS] * tan_tilt:
+        return DRY, 0.0
+    return OK, length
+
+
+@njit(cache=True)
+def water_loads(hydro, unit, strip_u, a_sum, a_unit_sum, keel_u, keel_a, keel_p, surface_z, cg_z,
+                ex, ey, ez, vx, vy, vz, wx, wy, wz, force, moment, added):
+    """The water loads of :mod:`.morison_strips` into ``force`` (3,) N and ``moment`` (3,) N m about the
+    CG and the added mass ``added`` (6, 6); returns (status, wetted length m).
+
+    unit (n,): strip centres / L; strip_u (n, 3) water velocity at the strips (m/s); a_sum, a_unit_sum
+    (3,): sum_i a_i and sum_i unit_i a_i of the strip accelerations (m/s2); keel_u, keel_a (3,), keel_p
+    (Pa): water at the keel; surface_z (m); cg_z (m); e = (ex, ey, ez) the axis, v the CG velocity
+    (m/s), w = omega in the earth frame (rad/s).
+    """
+    keel_s = hydro[KEEL_S]
+    keel_z = cg_z + keel_s * ez
+    status, length = wetted_length(hydro, ez, keel_z, surface_z)
+    if status != OK:
+        return status, 0.0
+    n = unit.shape[0]
+    ds = length / n
+    # P = I - e e^T
+    pxx, pyy, pzz = 1.0 - ex * ex, 1.0 - ey * ey, 1.0 - ez * ez
+    pxy, pxz, pyz = -ex * ey, -ex * ez, -ey * ez
+    # b = omega x e (normal to e) and the normal part of v
+    bx, by, bz = wy * ez - wz * ey, wz * ex - wx * ez, wx * ey - wy * ex
+    ve = vx * ex + vy * ey + vz * ez
+    nx, ny, nz = vx - ve * ex, vy - ve * ey, vz - ve * ez
+    # drag sums: d0 = sum |u_n| u_n, d1 = sum unit_i |u_n| u_n, u_n = P u_i - P v - sigma_i b
+    d0x = d0y = d0z = d1x = d1y = d1z = 0.0
+    for i in range(n):
+        ux, uy, uz = strip_u[i, 0], strip_u[i, 1], strip_u[i, 2]
+        sigma = keel_s + length * unit[i]
+        rx = pxx * ux + pxy * uy + pxz * uz - nx - sigma * bx
+        ry = pxy * ux + pyy * uy + pyz * uz - ny - sigma * by
+        rz = pxz * ux + pyz * uy + pzz * uz - nz - sigma * bz
+        speed = math.sqrt(rx * rx + ry * ry + rz * rz)
+        d0x += speed * rx
+        d0y += speed * ry
+        d0z += speed * rz
+        d1x += unit[i] * speed * rx
+        d1y += unit[i] * speed * ry
+        d1z += unit[i] * speed * rz
+    # sums over the strips: force = sum dF_i, first = sum sigma_i dF_i (drag and water inertia)
+    cd = hydro[C_DRAG] * ds
+    ci = hydro[C_INERTIA] * ds
+    a0x, a0y, a0z = a_sum[0], a_sum[1], a_sum[2]
+    a1x, a1y, a1z = a_unit_sum[0], a_unit_sum[1], a_unit_sum[2]
+    a0e = a0x * ex + a0y * ey + a0z * ez
+    a1e = a1x * ex + a1y * ey + a1z * ez
+    f0x, f0y, f0z = (cd * d0x + ci * (a0x - a0e * ex), cd * d0y + ci * (a0y - a0e * ey),
+                     cd * d0z + ci * (a0z - a0e * ez))
+    f1x, f1y, f1z = (cd * d1x + ci * (a1x - a1e * ex), cd * d1y + ci * (a1y - a1e * ey),
+                     cd * d1z + ci * (a1z - a1e * ez))
+    fx, fy, fz = f0x, f0y, f0z
+    gx, gy, gz = keel_s * f0x + length * f1x, keel_s * f0y + length * f1y, keel_s * f0z + length * f1z
+    # exact integrals over the wetted length: lateral hydrostatic pressure and centripetal added mass
+    s_top = keel_s + length
+    s1 = 0.5 * (s_top * s_top - keel_s * keel_s)
+    s2 = (s_top ** 3 - keel_s ** 3) / 3.0
+    hl, hs = hydro[RHO_G_AREA] * length, hydro[RHO_G_AREA] * s1          # times P ez = (pxz, pyz, pzz)
+    we = wx * ex + wy * ey + wz * ez
+    cx, cy, cz = (wx - we * ex) * we, (wy - we * ey) * we, (wz - we * ez) * we   # P (omega x (omega x e))
+    ma = hydro[MA]
+    m1, m2 = ma * s1, ma * s2
+    fx += hl * pxz - m1 * cx
+    fy += hl * pyz - m1 * cy
+    fz += hl * pzz - m1 * cz
+    gx += hs * pxz - m2 * cx
+    gy += hs * pyz - m2 * cy
+    gz += hs * pzz - m2 * cz
+    # moment e x g, plus the waterplane moment rho g I (1 + tan^2 / 2) (e x ez)
+    wp = hydro[RHO_G_INERTIA] * (1.0 + 0.5 * pzz / (ez * ez))
+    moment[0] = ey * gz - ez * gy + wp * ey
+    moment[1] = ez * gx - ex * gz - wp * ex
+    moment[2] = ex * gy - ey * gx
+    # keel disc along the axis
+    w_rel = ((keel_u[0] - vx - keel_s * bx) * ex + (keel_u[1] - vy - keel_s * by) * ey
+             + (keel_u[2] - vz - keel_s * bz) * ez)
+    a33 = hydro[A33]
+    f_keel = ((-hydro[RHO_G] * keel_z + keel_p) * hydro[AREA]
+              + a33 * (keel_a[0] * ex + keel_a[1] * ey + keel_a[2] * ez)
+              + hydro[C_KEEL_DRAG] * abs(w_rel) * w_rel
+              - a33 * keel_s * (we * we - (wx * wx + wy * wy + wz * wz)))
+    force[0] = fx + f_keel * ex
+    force[1] = fy + f_keel * ey
+    force[2] = fz + f_keel * ez
+    # added mass [[A_tt, A_tr], [A_rt, A_rr]], exact integrals over the wetted length
+    ml, k = ma * length, a33 - ma * length
+    e = (ex, ey, ez)
+    p = ((pxx, pxy, pxz), (pxy, pyy, pyz), (pxz, pyz, pzz))
+    for r in range(3):
+        for c in range(3):
+            added[r, c] = (ml if r == c else 0.0) + k * e[r] * e[c]
+            added[r + 3, c + 3] = m2 * p[r][c]
+    ux, uy, uz = m1 * ex, m1 * ey, m1 * ez                               # m1 [e]x entries
+    added[0, 3], added[0, 4], added[0, 5] = 0.0, uz, -uy
+    added[1, 3], added[1, 4], added[1, 5] = -uz, 0.0, ux
+    added[2, 3], added[2, 4], added[2, 5] = uy, -ux, 0.0
+    added[3, 0], added[3, 1], added[3, 2] = 0.0, -uz, uy
+    added[4, 0], added[4, 1], added[4, 2] = uz, 0.0, -ux
+    added[5, 0], added[5, 1], added[5, 2] = -uy, ux, 0.0
+    return OK, length
+
+
+@njit(cache=True)
+def accelerations(mass, inertia_earth, added, force, moment, wx, wy, wz):
+    """[dv/dt, alpha] (6,) from the Newton-Euler equations of :mod:`.rigid_body`: (M + A) a =
+    [F, M - omega_e x (I_e omega_e)]; mass kg, inertia_earth (3, 3) kg m2, added (6, 6), force (3,) N,
+    moment (3,) N m, omega_e (rad/s). LAPACK's LU with partial pivoting (numpy.linalg.solve)."""
+    lhs = added.copy()
+    for r in range(3):
+        lhs[r, r] += mass
+        for c in range(3):
+            lhs[r + 3, c + 3] += inertia_earth[r, c]
+    hx = inertia_earth[0, 0] * wx + inertia_earth[0, 1] * wy + inertia_earth[0, 2] * wz
+    hy = inertia_earth[1, 0] * wx + inertia_earth[1, 1] * wy + inertia_earth[1, 2] * wz
+    hz = inertia_earth[2, 0] * wx + inertia_earth[2, 1] * wy + inertia_earth[2, 2] * wz
+    rhs = np.array([force[0], force[1], force[2], moment[0] - (wy * hz - wz * hy), moment[1] - (wz * hx - wx * hz),
+                    moment[2] - (wx * hy - wy * hx)])
+    return np.linalg.solve(lhs, rhs)
+
+
+@njit(cache=True)
+def state_derivative(y, hydro, unit, strip_u, a_sum, a_unit_sum, keel_u, keel_a, keel_p, surface_z,
+                     mass, inertia_body, seabed_z, held_force, held_c, dy):
+    """dy/dt (12,) of the state y (12,) (:mod:`.rigid_body`) into ``dy``; returns the status.
+
+    Water as in :func:`water_loads`; mass (kg), inertia_body (3,) principal (kg m2); seabed_z (m);
+    held_force (3,): the sum of the fairlead forces plus the weight (N); held_c (3, 3): sum_j b_j F_j^T
+    (body-fixed fairlead b_j, force F_j), so that sum_j (R b_j) x F_j = eps_ikl (R C)_kl.
+    """
+    x2, v0, v1, v2 = y[2], y[3], y[4], y[5]
+    phi, theta, psi, p, q, r = y[6], y[7], y[8], y[9], y[10], y[11]
+    r00, r01, r02, r10, r11, r12, r20, r21, r22 = rotation_entries(phi, theta, psi)
+    if x2 + hydro[KEEL_S] * r22 <= seabed_z:
+        return ON_SEABED
+    wx, wy, wz = r00 * p + r01 * q + r02 * r, r10 * p + r11 * q + r12 * r, r20 * p + r21 * q + r22 * r
+    force, moment, added = np.empty(3), np.empty(3), np.empty((6, 6))
+    status, _ = water_loads(hydro, unit, strip_u, a_sum, a_unit_sum, keel_u, keel_a, keel_p, surface_z, x2,
+                            r02, r12, r22, v0, v1, v2, wx, wy, wz, force, moment, added)
+    if status != OK:
+        return status
+    rot = np.array([[r00, r01, r02], [r10, r11, r12], [r20, r21, r22]])
+    g = rot @ held_c
+    for k in range(3):
+        force[k] += held_force[k]
+    moment[0] += g[1, 2] - g[2, 1]
+    moment[1] += g[2, 0] - g[0, 2]
+    moment[2] += g[0, 1] - g[1, 0]
+    inertia_earth = (rot * inertia_body) @ rot.T                     # R diag(I_b) R^T
+    acc = accelerations(mass, inertia_earth, added, force, moment, wx, wy, wz)
+    cf, sf, ct = math.cos(phi), math.sin(phi), math.cos(theta)
+    c = q * sf + r * cf
+    dy[0], dy[1], dy[2] = v0, v1, v2
+    dy[3], dy[4], dy[5] = acc[0], acc[1], acc[2]
+    dy[6], dy[7], dy[8] = p + c * math.tan(theta), q * cf - r * sf, c / ct
+    # d omega_body / dt = R^T alpha
+    dy[9] = r00 * acc[3] + r10 * acc[4] + r20 * acc[5]
+    dy[10] = r01 * acc[3] + r11 * acc[4] + r21 * acc[5]
+    dy[11] = r02 * acc[3] + r12 * acc[4] + r22 * acc[5]
+    return OK
+
+
+@njit(cache=True)
+def advance_rk4(y, duration_s, n_steps, hydro, unit, strip_u, a_sum, a_unit_sum, keel_u, keel_a, keel_p, surface_z,
+                mass, inertia_body, seabed_z, held_force, held_c):
+    """The state after duration_s (s) in n_steps classical fourth-order Runge-Kutta steps with every
+    input held; returns (status, state): on a failure the status and the stage state where it failed."""
+    h = duration_s / n_steps
+    args = (hydro, unit, strip_u, a_sum, a_unit_sum, keel_u, keel_a, keel_p, surface_z, mass, inertia_body,
+            seabed_z, held_force, held_c)
+    k1, k2, k3, k4 = np.empty(12), np.empty(12), np.empty(12), np.empty(12)
+    y = y.copy()
+    for _ in range(n_steps):
+        status = state_derivative(y, *args, k1)
+        if status != OK:
+            return status, y
+        ys = y + (0.5 * h) * k1
+        status = state_derivative(ys, *args, k2)
+        if status != OK:
+            return status, ys
+        ys = y + (0.5 * h) * k2
+        status = state_derivative(ys, *args, k3)
+        if status != OK:
+            return status, ys
+        ys = y + h * k3
+        status = state_derivative(ys, *args, k4)
+        if status != OK:
+            return status, ys
+        y = y + (h / 6.0) * (k1 + 2.0 * (k2 + k3) + k4)
+    return OK, y
