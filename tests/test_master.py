@@ -113,3 +113,35 @@ def test_coupling_error_falls_with_the_macro_step():
     errors = [abs(mass_spring_run(h) - 1.0) for h in (0.1, 0.05, 0.025)]
     assert errors[0] > errors[1] > errors[2]
     assert errors[1] / errors[2] > 1.8
+
+
+def test_each_simulator_is_read_once_and_written_once_per_macro_step():
+    log = []
+    reads = []
+
+    class Counting(Mock):
+        def get_real_vr(self, refs):
+            reads.append(self.name)
+            return super().get_real_vr(refs)
+
+    hull = Counting("hull", {"x": 0.0, "f": 0.0, "p": 0.0}, {"x": "m", "f": "N", "p": "m"}, log)
+    line = Counting("line", {"x": 0.0, "v": 0.0, "f": 1.0, "node": 0.0, "u": 0.0},
+                    {"x": "m", "v": "m/s", "f": "N", "node": "m", "u": "m/s"}, log)
+    waves = Counting("waves", {"q1": 0.0, "q2": 0.0, "u1": 0.5, "u2": 0.7},
+                     {"q1": "m", "q2": "m", "u1": "m/s", "u2": "m/s"}, log)
+    connections = [Connection("hull", "x", "line", "x", "previous"), Connection("hull", "x", "line", "v", "secant"),
+                   Connection("line", "f", "hull", "f"), Connection("hull", "p", "waves", "q1"),
+                   Connection("line", "node", "waves", "q2"), Connection("waves", "u2", "line", "u")]
+    master = Master({"hull": hull, "line": line, "waves": waves}, connections, 0.1,
+                    [["hull"], ["line"], ["waves"]], recorded={"line": ["f"], "hull": ["x"]})
+    master.initialize()
+    log.clear()
+    reads.clear()
+    master.step()
+    master.recorded_values("line"), master.recorded_values("hull")
+    # one read each: the line's, after its step, serves the waves now and the hull at the next step
+    assert sorted(reads) == ["hull", "line", "waves"]
+    assert sorted(entry[1] for entry in log if entry[0] == "set") == ["hull", "line", "waves"]
+    set_line = [entry for entry in log if entry[:2] == ("set", "line")][0]
+    assert set_line[2] == ("x", "v", "u") and set_line[3] == (0.0, 0.0, 0.7)  # one write, every input
+    assert master.recorded_values("line")[0] == 1.0 and len(reads) == 3       # recorded from the same read
