@@ -83,7 +83,18 @@ def _run(args) -> int:
 
     if not Path(args.system).is_file():
         raise ValueError(f"system file {args.system!r} not found")
-    return _report(run(args.system, args.analysis, args.out, args.duration, workers=args.workers))
+    return _report(run(args.system, args.analysis, args.out, args.duration, workers=args.workers,
+                       engine=args.engine, libcosim_source=args.libcosim_source, export_dir=args.export_dir))
+
+
+def _export(args) -> int:
+    from .export import export_system
+
+    for export in export_system(args.system, args.out, cases=args.case, analysis=args.analysis,
+                                duration_s=args.duration, fmu_dir=args.fmus):
+        for path in (export.osp_file, export.ssp_file):
+            print(path)
+    return 0
 
 
 def _paper(args) -> int:
@@ -150,7 +161,24 @@ def parser() -> argparse.ArgumentParser:
     r.add_argument("--out", required=True, help="output folder")
     r.add_argument("--duration", type=float, help=duration_help)
     r.add_argument("--workers", type=int, default=2, help="cases run in parallel processes (default 2)")
+    r.add_argument("--engine", choices=["builtin", "libcosim"], default="builtin",
+                   help="builtin: the Gauss-Seidel master in FMPy (default); libcosim: export the case "
+                        "(out/export/<analysis>_<case>/) and run it in OSP's libcosim (fixed-step, Jacobi)")
+    r.add_argument("--libcosim-source", choices=["osp", "ssp"], default="osp",
+                   help="with --engine libcosim: load the OspSystemStructure.xml (default) or the SSP package")
+    r.add_argument("--export-dir", help="with --engine libcosim: run the export already in this folder (written by "
+                                        "`moorcosim export`, one <analysis>_<case> folder per case) instead")
     r.set_defaults(run=_run)
+
+    e = sub.add_parser("export", help="the FMUs, OSP-IS files and an SSP package of an analysis, for other tools")
+    e.add_argument("system", help="system file (TOML), e.g. examples/jip_spar.toml")
+    e.add_argument("--out", required=True, help="output folder (one <analysis>_<case> folder per case)")
+    e.add_argument("--analysis", choices=["quasi_static", "coupled"], default="coupled",
+                   help="the analysis (default coupled; decoupled imposes a recorded motion, not an FMU)")
+    e.add_argument("--case", action="append", help="a case of the system file (repeatable; default: every case)")
+    e.add_argument("--duration", type=float, help=duration_help + "; sets the files' end time")
+    e.add_argument("--fmus", help="folder with the built FMUs (default: build them into OUT/fmus)")
+    e.set_defaults(run=_export)
 
     pp = sub.add_parser("paper", help="the reference study: 2 cases x 3 analyses, statistics, static curves, plots")
     pp.add_argument("--out", required=True, help="output folder")

@@ -104,16 +104,18 @@ def _ignore_sigint() -> None:
 
 
 def _case_worker(system_path: str, case: str, analyses: tuple[str, ...], out: str, duration_s: float | None,
-                 position: int = 0, progress=None) -> tuple[list[str], list[str]]:
-    """Run ``analyses`` of ``case`` in order (module docstring); return (files written, stop lines)."""
+                 position: int = 0, progress=None,
+                 engine: tuple = ("builtin", "osp", None)) -> tuple[list[str], list[str]]:
+    """Run ``analyses`` of ``case`` in order (module docstring); return (files written, stop lines).
+    ``engine``: (name, libcosim source, export folder or None), see :func:`run`."""
     previous = signal.signal(signal.SIGINT, signal.default_int_handler)
     try:
-        return _run_case(system_path, case, analyses, out, duration_s, position, progress)
+        return _run_case(system_path, case, analyses, out, duration_s, position, progress, engine)
     finally:
         signal.signal(signal.SIGINT, previous)
 
 
-def _run_case(system_path, case, analyses, out, duration_s, position, progress):
+def _run_case(system_path, case, analyses, out, duration_s, position, progress, engine=("builtin", "osp", None)):
     from .analyses import run_analysis
     from .system_file import load_system
 
@@ -155,8 +157,17 @@ def _run_case(system_path, case, analyses, out, duration_s, position, progress):
                 progress(k, n)
 
         try:
-            r = run_analysis(system, case, analysis, total_s, fmu_dir,
-                             motion=motion if analysis == "decoupled" else None, progress=step, sink=stream.append)
+            if engine[0] == "libcosim":  # exported to out/export/<analysis>_<case>/, or run from export_dir
+                from .libcosim_engine import run_in_libcosim
+
+                export_root = Path(engine[2]) if engine[2] else out / "export"
+                r = run_in_libcosim(system, case, analysis, total_s, fmu_dir, export_root / f"{analysis}_{case}",
+                                    source=engine[1], existing=engine[2] is not None, progress=step,
+                                    sink=stream.append)
+            else:
+                r = run_analysis(system, case, analysis, total_s, fmu_dir,
+                                 motion=motion if analysis == "decoupled" else None, progress=step,
+                                 sink=stream.append)
         except KeyboardInterrupt:
             stopped.append(f"{case} {analysis}: stopped by Ctrl-C before the first sample; {path} holds no data")
             break
@@ -181,7 +192,8 @@ def _run_case(system_path, case, analyses, out, duration_s, position, progress):
     return files, stopped
 
 
-def _study(system_path, cases, analyses, out, duration_s, workers, progress=None, static=False) -> Summary:
+def _study(system_path, cases, analyses, out, duration_s, workers, progress=None, static=False,
+           engine=("builtin", "osp", None)) -> Summary:
     from .system_file import load_system
 
     system_path = Path(system_path)
@@ -195,15 +207,17 @@ def _study(system_path, cases, analyses, out, duration_s, workers, progress=None
         system.case(case)
     if duration_s is not None and not (duration_s > 0 and math.isfinite(duration_s)):
         raise ValueError(f"duration = {duration_s!r} s is out of range: must be > 0 s")
+    _check_engine(engine, analyses)
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     summary = Summary()
-    jobs = [(str(system_path), case, tuple(analyses), str(out), duration_s, i) for i, case in enumerate(cases)]
+    jobs = [(str(system_path), case, tuple(analyses), str(out), duration_s, i, None, engine)
+            for i, case in enumerate(cases)]
     interrupted = False
     if workers <= 1 or len(jobs) == 1:
         for job in jobs:
             try:
-                files, stopped = _case_worker(*job, progress=progress)
+                files, stopped = _case_worker(*job[:6], progress=progress, engine=engine)
             except KeyboardInterrupt:
                 files, stopped = [], [f"{job[1]}: stopped by Ctrl-C"]
             summary.files += map(Path, files)
@@ -253,10 +267,38 @@ def _static(out: Path) -> list[Path]:
     return write_static_curves(out / "static")
 
 
+ENGINES = ("builtin", "libcosim")
+
+
+def _check_engine(engine, analyses) -> None:
+    name, source, export_dir = engine
+    if name not in ENGINES:
+        raise ValueError(f"engine = {name!r} is out of range: must be one of {', '.join(ENGINES)}")
+    if name == "libcosim":
+        from .libcosim_engine import SOURCES, require_libcosimpy
+
+        require_libcosimpy()
+        if source not in SOURCES:
+            raise ValueError(f"libcosim source = {source!r} is out of range: must be one of {', '.join(SOURCES)}")
+        if "decoupled" in analyses:
+            raise ValueError("analysis = 'decoupled' is out of range for engine = 'libcosim': its fairlead motion is "
+                             "a recorded playback, not an FMU; use quasi_static or coupled")
+        if export_dir is not None and not Path(export_dir).is_dir():
+            raise ValueError(f"export folder {str(export_dir)!r} not found: write it with `moorcosim export`")
+    elif export_dir is not None:
+        raise ValueError("an export folder is only read with engine = 'libcosim'")
+
+
 def run(system_path, analysis: str, out, duration_s: float | None = None, *, workers: int = 2,
-        progress=None) -> Summary:
-    """``analysis`` of every case of the system file (``progress(k, n)`` only with workers = 1)."""
-    return _study(system_path, None, (analysis,), out, duration_s, workers, progress)
+        progress=None, engine: str = "builtin", libcosim_source: str = "osp", export_dir=None) -> Summary:
+    """``analysis`` of every case of the system file (``progress(k, n)`` only with workers = 1).
+
+    ``engine``: ``"builtin"`` (the master of :mod:`.master` in FMPy) or ``"libcosim"`` (each case
+    exported to ``out/export/<analysis>_<case>/`` and run there in libcosim from its OSP file or,
+    with ``libcosim_source="ssp"``, its SSP package; with ``export_dir``, the export already in
+    ``export_dir/<analysis>_<case>/`` is run instead; :mod:`.libcosim_engine`). Same files either way."""
+    return _study(system_path, None, (analysis,), out, duration_s, workers, progress,
+                  engine=(engine, libcosim_source, None if export_dir is None else str(export_dir)))
 
 
 def paper(out, duration_s: float | None = None, system_path=EXAMPLE_SYSTEM, workers: int = 2, *,

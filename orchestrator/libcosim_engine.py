@@ -1,0 +1,287 @@
+"""Run an exported analysis in OSP's libcosim (libcosimpy): ``moorcosim run SYSTEM --engine libcosim``.
+
+:func:`run_export` loads the export of :func:`.export.export_plan` into one libcosim execution,
+from its ``OspSystemStructure.xml`` (``source="osp"``) or from its SSP package (``"ssp"``), steps
+it with libcosim's fixed-step algorithm at the plan's macro step h and returns the same
+:class:`.analyses.Results` as the built-in master (time_s = k h; hull surge_m, heave_m,
+pitch_rad; fairlead_tension_N of each line; fairlead_m of each line from the hull's outputs;
+equilibrium from the plan), so the same results file and statistics are written from it.
+
+How it runs. libcosim keeps time as an integer count of ns; the engine checks that every sample
+lies at k * round(h / 1 ns). A time-series observer records line{j}.fairlead_tension and the
+hull's surge, heave, pitch and fairlead{j}_{x,y,z} at every step, including the state after
+initialization (step 0). (libcosimpy 0.0.6 drops that first sample: its sample reader counts
+step number 0 as an empty slot; the samples are read here through libcosim's C function itself.)
+The scheme is libcosim's: Jacobi (every FMU steps from t_k with the others' outputs of t_k), not
+the built-in master's Gauss-Seidel (hull, lines, waves); docs/fmu-reuse.md gives the difference.
+
+SSP start values of outputs. libcosim's SSP loader applies parameter bindings only to
+parameters and inputs (it logs a warning for any other and drops it), so the output start
+values of the export (see :mod:`.export`) are applied here, from the package's own ``.ssv``
+files, to the outputs its ``SystemStructure.ssd`` declares. From the OSP file libcosim applies
+them itself.
+
+Wall time (``Results.wall_s``, s): ``total`` the time loop, ``libcosim`` inside libcosim's steps (all
+FMUs and libcosim's own transfers; it has no per-FMU timing).
+
+Stopping part-way: a KeyboardInterrupt (or raised by ``progress``) or a failed step after the
+first sample returns the samples so far with ``completed = False`` (as :func:`.analyses.run_plan`).
+"""
+from __future__ import annotations
+
+import ctypes
+import time
+import zipfile
+from pathlib import Path
+from xml.etree import ElementTree as ET
+
+import numpy as np
+
+from .analyses import Results
+from .export import SSP_NAMESPACES, Export
+from .fmu_hosts import FmuStepError
+
+__all__ = ["SOURCES", "require_libcosimpy", "open_export", "run_export", "run_in_libcosim", "recorded_variables"]
+
+SOURCES = ("osp", "ssp")
+AXES = "xyz"
+
+
+def require_libcosimpy() -> None:
+    """ValueError with the install command when libcosimpy is missing."""
+    import importlib.util
+
+    if importlib.util.find_spec("libcosimpy") is None:
+        raise ValueError("engine = 'libcosim' needs libcosimpy: pip install 'moorcosim[libcosim]'")
+
+
+def recorded_variables(plan) -> list[tuple[str, str]]:
+    """(instance, variable) of what a run records, in the order of :class:`.analyses.Results`:
+    hull surge, heave, pitch, fairlead{j}_{x,y,z} (j = 1..n lines), then each line's fairlead_tension."""
+    lines = plan.line_names
+    hull = ["surge", "heave", "pitch"] + [f"fairlead{j}_{a}" for j in range(1, len(lines) + 1) for a in AXES]
+    return [("hull", v) for v in hull] + [(name, "fairlead_tension") for name in lines]
+
+
+def open_export(folder, plan) -> Export:
+    """The export of ``plan`` already written in ``folder`` (by ``moorcosim export``), checked against
+    the plan: its files exist, its simulators are the plan's instances, its macro step is the plan's
+    and it lasts at least the plan's duration (ValueError naming what does not match). The files
+    run as they are: edits to them are kept."""
+    from .export import OSP_SS_NAMESPACE
+
+    folder = Path(folder)
+    if not folder.is_dir():
+        raise ValueError(f"export folder {str(folder)!r} not found: write it with "
+                         f"`moorcosim export SYSTEM --out DIR --analysis {plan.analysis}` (it holds one folder per "
+                         "<analysis>_<case>)")
+    osp_file, ssp_file = folder / "OspSystemStructure.xml", folder / f"{plan.analysis}_{plan.case}.ssp"
+    for path in [osp_file, ssp_file] + [folder / f for f in dict.fromkeys(i.fmu for i in plan.instances)]:
+        if not path.is_file():
+            raise ValueError(f"export folder {str(folder)!r} has no {path.name}: export again with `moorcosim export`")
+    root = ET.parse(osp_file).getroot()
+    ns = {"osp": OSP_SS_NAMESPACE}
+    names = [s.get("name") for s in root.iterfind("osp:Simulators/osp:Simulator", ns)]
+    if sorted(names) != sorted(i.name for i in plan.instances):
+        raise ValueError(f"{osp_file}: simulators {names} are not the {plan.analysis} analysis's "
+                         f"{[i.name for i in plan.instances]}")
+    step_s = float(root.findtext("osp:BaseStepSize", namespaces=ns))
+    end_s = float(root.findtext("osp:EndTime", namespaces=ns))
+    if step_s != plan.macro_step_s:
+        raise ValueError(f"{osp_file}: BaseStepSize = {step_s:g} s must be the system's macro step "
+                         f"{plan.macro_step_s:g} s")
+    if end_s < plan.steps * plan.macro_step_s - 1e-9 * step_s:
+        raise ValueError(f"{osp_file}: EndTime = {end_s:g} s is out of range: the run needs >= "
+                         f"{plan.steps * plan.macro_step_s:g} s (export again with a longer --duration)")
+    start = {}
+    for s in root.iterfind("osp:Simulators/osp:Simulator", ns):
+        start[s.get("name")] = {v.get("variable"): v[0].get("value") for v in s.iterfind("osp:InitialValues/*", ns)}
+    return Export(folder, osp_file, ssp_file, plan, start)
+
+
+def run_in_libcosim(system, case, analysis: str, duration_s: float, fmu_dir, folder, *, source: str = "osp",
+                    existing: bool = False, progress=None, sink=None) -> Results:
+    """``analysis`` of ``case`` for ``duration_s`` (s) in libcosim: export it into ``folder`` with the
+    FMUs of ``fmu_dir`` (or, with ``existing``, run the export already there: :func:`open_export`),
+    then :func:`run_export` from its OSP file or SSP package (``source``; ``progress`` and ``sink``
+    as there)."""
+    from .analyses import plan_analysis
+    from .export import export_plan
+
+    if source not in SOURCES:
+        raise ValueError(f"source = {source!r} is out of range: must be one of {', '.join(SOURCES)}")
+    plan = plan_analysis(system, case, analysis, duration_s, fmu_dir)
+    export = open_export(folder, plan) if existing else export_plan(plan, fmu_dir, folder)
+    return run_export(export, source, progress, sink)
+
+
+def _execution(export: Export, source: str):
+    from libcosimpy.CosimExecution import CosimExecution
+
+    if source == "osp":
+        path = export.osp_file
+        make = CosimExecution.from_osp_config_file
+    else:
+        path = export.ssp_file
+        make = CosimExecution.from_ssp_file
+    if not Path(path).is_file():
+        raise ValueError(f"export file {str(path)!r} not found: write the export with `moorcosim export`")
+    try:
+        return make(str(path))
+    except AssertionError as error:  # libcosimpy reports a failed load with an assert
+        raise RuntimeError(f"libcosim could not load {path}: {error}") from None
+
+
+def _ssp_output_start_values(ssp_file: Path) -> dict[str, dict[str, float]]:
+    """instance -> output -> start value: the package's bindings of connectors of kind output."""
+    ssd_ns, ssv_ns = SSP_NAMESPACES["ssd"], SSP_NAMESPACES["ssv"]
+    out = {}
+    with zipfile.ZipFile(ssp_file) as z:
+        ssd = ET.fromstring(z.read("SystemStructure.ssd"))
+        for component in ssd.iter(f"{{{ssd_ns}}}Component"):
+            outputs = {c.get("name") for c in component.iter(f"{{{ssd_ns}}}Connector") if c.get("kind") == "output"}
+            values = {}
+            for binding in component.iter(f"{{{ssd_ns}}}ParameterBinding"):
+                ssv = ET.fromstring(z.read(binding.get("source")))
+                for parameter in ssv.iter(f"{{{ssv_ns}}}Parameter"):
+                    real = parameter.find(f"{{{ssv_ns}}}Real")
+                    if parameter.get("name") in outputs and real is not None:
+                        values[parameter.get("name")] = float(real.get("value"))
+            out[component.get("name")] = values
+    return out
+
+
+class _Samples:
+    """The time-series observer's samples of the recorded variables, read through libcosim's
+    ``cosim_observer_slave_get_real_samples`` (see the module docstring) into one array."""
+
+    def __init__(self, observer, columns: list[tuple[int, int]], step_ns: int):
+        from libcosimpy._internal import libcosimc, wrap_function
+
+        c_int64_p, c_double_p = ctypes.POINTER(ctypes.c_int64), ctypes.POINTER(ctypes.c_double)
+        self._read = wrap_function(lib=libcosimc(), funcname="cosim_observer_slave_get_real_samples",
+                                   argtypes=[ctypes.c_void_p, ctypes.c_int, ctypes.c_uint32, ctypes.c_int64,
+                                             ctypes.c_size_t, c_double_p, c_int64_p, c_int64_p],
+                                   restype=ctypes.c_int64)
+        self._pointer = ctypes.cast(observer.ptr(), ctypes.c_void_p)
+        self.columns, self.step_ns = columns, step_ns
+
+    def read(self, first: int, count: int) -> np.ndarray:
+        """(count, n_columns) samples of steps first .. first + count - 1."""
+        out = np.zeros((count, len(self.columns)))
+        if count == 0:
+            return out
+        values, steps, times = (ctypes.c_double * count)(), (ctypes.c_int64 * count)(), (ctypes.c_int64 * count)()
+        for j, (slave, reference) in enumerate(self.columns):
+            got = self._read(self._pointer, slave, reference, first, count, values, steps, times)
+            if got != count:
+                raise RuntimeError(f"libcosim returned {got} samples from step {first}, expected {count}")
+            out[:, j] = np.frombuffer(values, dtype=float)
+        expected = self.step_ns * np.arange(first, first + count, dtype=np.int64)
+        if not np.array_equal(np.frombuffer(times, dtype=np.int64), expected):
+            raise RuntimeError(f"libcosim's sample times are not k x {self.step_ns} ns: the macro step is not a "
+                               "whole number of ns in libcosim's time")
+        return out
+
+
+def _last_error() -> str:
+    try:
+        from libcosimpy._internal import get_last_error_message
+
+        return str(get_last_error_message())
+    except Exception:  # noqa: BLE001 - only for the message
+        return "see the FMUs' log"
+
+
+def run_export(export: Export, source: str = "osp", progress=None, sink=None, *, log_level: str = "warning",
+               flush_every: int = 1000) -> Results:
+    """Run ``export`` in libcosim from its OSP file (``source="osp"``) or its SSP package (``"ssp"``)
+    for the plan's number of macro steps (module docstring). ``progress(k, n_steps)`` is called after
+    each step k (and with k = 0 before the first). ``sink``: called as ``sink(k, time_s, surge_m,
+    heave_m, pitch_rad, tension_N (n_lines,), fairlead_m (n_lines, 3))`` for every sample, in
+    batches every ``flush_every`` steps and at the end (as :func:`.analyses.run_plan` calls it).
+    ``log_level``: libcosim's console log level (``"error"``, ``"warning"``, ``"info"``...)."""
+    require_libcosimpy()
+    from fmpy import read_model_description
+    from libcosimpy.CosimEnums import CosimVariableType
+    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+    from libcosimpy.CosimObserver import CosimObserver
+
+    if source not in SOURCES:
+        raise ValueError(f"source = {source!r} is out of range: must be one of {', '.join(SOURCES)}")
+    levels = {level.name.lower(): level for level in CosimLogLevel}
+    if log_level not in levels:
+        raise ValueError(f"log_level = {log_level!r} is out of range: must be one of {', '.join(levels)}")
+    plan = export.plan
+    h, steps, n_lines = plan.macro_step_s, plan.steps, len(plan.line_names)
+    # the SSP loader warns about every output start value it drops (applied below instead)
+    log_output_level(levels["error"] if source == "ssp" and log_level == "warning" else levels[log_level])
+    execution = _execution(export, source)
+    log_output_level(levels[log_level])
+    index = {i.name: execution.slave_index_from_instance_name(i.name) for i in plan.instances}
+    missing = [name for name, i in index.items() if i is None]
+    if missing:
+        raise ValueError(f"the export has no simulator {missing[0]!r}: it does not match the plan")
+    refs = {}
+    for i in plan.instances:
+        variables = read_model_description(str(export.folder / i.fmu)).modelVariables
+        refs[i.name] = {v.name: v.valueReference for v in variables}
+    if source == "ssp":
+        for name, values in _ssp_output_start_values(export.ssp_file).items():
+            for variable, value in values.items():
+                if not execution.real_initial_value(index[name], refs[name][variable], value):
+                    raise RuntimeError(f"libcosim refused the start value {name}.{variable} = {value!r}")
+    observer = CosimObserver.create_time_series()
+    execution.add_observer(observer)
+    columns = [(index[name], refs[name][variable]) for name, variable in recorded_variables(plan)]
+    for (name, variable), (slave, reference) in zip(recorded_variables(plan), columns):
+        if not observer.start_time_series(slave, reference, CosimVariableType.REAL):
+            raise RuntimeError(f"libcosim could not observe {name}.{variable}")
+    samples = _Samples(observer, columns, int(round(h * 1e9)))
+    blocks, sent = [], 0
+
+    def deliver(upto: int) -> None:
+        """Read the samples sent .. upto - 1 from the observer (and pass them to ``sink``)."""
+        nonlocal sent
+        block = samples.read(sent, upto - sent)
+        blocks.append(block)
+        if sink is not None:
+            for i, row in enumerate(block):
+                k = sent + i
+                sink(k, k * h, row[0], row[1], row[2], row[3 + 3 * n_lines:],
+                     row[3:3 + 3 * n_lines].reshape(n_lines, 3))
+        sent = upto
+
+    done, stop_reason, stopped_by, in_libcosim = 0, None, None, 0.0
+    start = time.perf_counter()
+    try:
+        if progress is not None:
+            progress(0, steps)
+        for k in range(1, steps + 1):
+            t0 = time.perf_counter()
+            ok = execution.step()
+            in_libcosim += time.perf_counter() - t0
+            if not ok:
+                raise FmuStepError(f"libcosim step to t = {k * h:.6g} s failed: {_last_error()}")
+            done = k
+            if k % flush_every == 0:
+                deliver(k + 1)
+            if progress is not None:
+                progress(k, steps)
+    except (KeyboardInterrupt, FmuStepError) as error:
+        stop_reason, stopped_by = type(error).__name__ + (f": {error}" if str(error) else ""), error
+    wall = time.perf_counter() - start
+    if done:
+        deliver(done + 1)
+    execution.stop()
+    if not done:  # stopped in the first step, which is also libcosim's initialization: nothing to return
+        raise stopped_by if stopped_by is not None else FmuStepError("libcosim recorded no sample")
+    values = np.concatenate(blocks)
+    n = len(values)
+    completed = stop_reason is None
+    time_s = h * np.arange(n)
+    return Results(plan.analysis, plan.case, plan.equilibrium, time_s, values[:, 0].copy(), values[:, 1].copy(),
+                   values[:, 2].copy(), values[:, 3 + 3 * n_lines:].copy(),
+                   values[:, 3:3 + 3 * n_lines].reshape(n, n_lines, 3).copy(), completed,
+                   None if completed else float(time_s[-1]), stop_reason,
+                   {"total": wall, "libcosim": in_libcosim})
