@@ -25,7 +25,7 @@ def main():
     steps = parser.parse_args().steps
     model, state = reference_hull()
     expected = library_outputs(model, state, 0.0)
-    forces, water, vector = inputs_at(0.0, expected)
+    forces, water, vector, _ = inputs_at(0.0, expected)
     start = time.perf_counter()
     for _ in range(steps):
         state = model.advance(state, STEP_S, water, forces)

@@ -22,7 +22,8 @@ Call order per macro step t_k -> t_{k+1} (groups, Gauss-Seidel): [hull or motion
 * hull <- lines: ``line{j}.fairlead_f{x,y,z} -> hull.fairlead{j}_f{x,y,z}`` (value: the forces at t_k);
   hull <- waves, point for point i = 1..P (P = 40 hull water points): ``velocity_{x,y,z}[i] ->
   water_v{x,y,z}[i]``, ``acceleration_* -> water_a*``, ``dynamic_pressure[i] -> water_pressure[i]``,
-  ``elevation[i] -> water_elevation[i]`` (the water at t_k at the hull's points of t_k).
+  ``elevation[i] -> water_elevation[i]``, ``elevation_rate[i] -> water_elevation_rate[i]`` (the
+  water at t_k at the hull's points of t_k).
 * lines <- hull (or motion): dynamic lines ``fairlead{j}_{x,y,z} -> fairlead_{x,y,z}`` *previous*
   (x_k) and *secant* into ``fairlead_v{x,y,z}`` ((x_{k+1} - x_k) / h), so each line moves on the chord
   from x_k to x_{k+1} over the step; a quasi-static line is direct feedthrough, so it takes the
@@ -58,7 +59,8 @@ AXES = "xyz"
 #: Waves.fmu output -> Hull.fmu water input stem, point for point
 WAVES_TO_HULL = (("velocity_x", "water_vx"), ("velocity_y", "water_vy"), ("velocity_z", "water_vz"),
                  ("acceleration_x", "water_ax"), ("acceleration_y", "water_ay"), ("acceleration_z", "water_az"),
-                 ("dynamic_pressure", "water_pressure"), ("elevation", "water_elevation"))
+                 ("dynamic_pressure", "water_pressure"), ("elevation", "water_elevation"),
+                 ("elevation_rate", "water_elevation_rate"))
 #: Waves.fmu output -> MooringLine.fmu water input stem
 WAVES_TO_LINE = WAVES_TO_HULL[:6]
 #: how a line's fairlead inputs are fed from the hull's fairlead outputs, by line mode:

@@ -16,7 +16,8 @@ The ports (:func:`variable_groups`):
   heave, m), ``euler_angles`` (roll, pitch, yaw, rad), ``cg_velocity`` (m/s), ``euler_angle_rates``
   (Generic, rad/s: Euler-angle rates, not an angular velocity vector); per water point i:
   ``water_point_{i}`` (outputs, m), ``water_velocity_{i}`` (m/s), ``water_acceleration_{i}``
-  (m/s2), ``water_pressure_{i}`` (Pa), ``water_elevation_{i}`` (m, axis z) (inputs).
+  (m/s2), ``water_pressure_{i}`` (Pa), ``water_elevation_{i}`` (m, axis z),
+  ``water_elevation_rate_{i}`` (LinearVelocity, m/s, axis z) (inputs).
 * MooringLine.fmu: ``fairlead``, the matching LinearMechanicalQuasiPort: Force ``fairlead_force``
   (outputs ``fairlead_f{x,y,z}``, N: the line's force on its fairlead) and LinearDisplacement
   ``fairlead_position`` (inputs ``fairlead_{x,y,z}``, m); LinearVelocity ``fairlead_velocity``
@@ -24,8 +25,8 @@ The ports (:func:`variable_groups`):
   m), ``water_velocity_{i}``, ``water_acceleration_{i}`` (inputs); per node i (when built with
   node outputs): ``node_{i}``.
 * Waves.fmu: per query point i: ``query_point_{i}`` (inputs, m), ``velocity_{i}`` (m/s),
-  ``acceleration_{i}`` (m/s2), ``dynamic_pressure_{i}`` (Pa), ``elevation_{i}`` (m, axis z)
-  (outputs); ``elevation_origin`` (m, axis z).
+  ``acceleration_{i}`` (m/s2), ``dynamic_pressure_{i}`` (Pa), ``elevation_{i}`` (m, axis z),
+  ``elevation_rate_{i}`` (LinearVelocity, m/s, axis z) (outputs); ``elevation_origin`` (m, axis z).
 
 A hull fairlead port connects to a line's fairlead port with one VariableGroupConnection: the
 line's force goes to the hull, the hull's fairlead position to the line (OSP-IS requires the
@@ -120,6 +121,7 @@ def _hull_groups(names: set) -> list[Group]:
     groups += _indexed("LinearAcceleration", "water_acceleration_{i}", "water_a{a}[{i}]", names, "water_ax")
     groups += _scalars("Pressure", "water_pressure_{i}", "water_pressure", names)
     groups += _scalars("LinearDisplacement", "water_elevation_{i}", "water_elevation", names, "z")
+    groups += _scalars("LinearVelocity", "water_elevation_rate_{i}", "water_elevation_rate", names, "z")
     return groups
 
 
@@ -142,6 +144,7 @@ def _waves_groups(names: set) -> list[Group]:
     groups += _indexed("LinearAcceleration", "acceleration_{i}", "acceleration_{a}[{i}]", names, "acceleration_x")
     groups += _scalars("Pressure", "dynamic_pressure_{i}", "dynamic_pressure", names)
     groups += _scalars("LinearDisplacement", "elevation_{i}", "elevation", names, "z")
+    groups += _scalars("LinearVelocity", "elevation_rate_{i}", "elevation_rate", names, "z")
     groups.append(Group("LinearDisplacement", "elevation_origin", ("elevation_origin",), ("z",)))
     return groups
 

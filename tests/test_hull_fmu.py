@@ -40,9 +40,10 @@ def inputs_at(t, outputs):
     acceleration = np.column_stack([1.5 * w * decay * np.sin(w * t), np.zeros(N), -1.5 * w * decay * np.cos(w * t)])
     pressure = 1025 * 9.81 * 1.2 * decay * np.cos(w * t)
     elevation = np.full(N, 1.2 * np.cos(w * t))
-    water = WaterKinematics(velocity, acceleration, pressure, elevation)
-    vector = np.concatenate([velocity.T.ravel(), acceleration.T.ravel(), pressure, elevation])
-    return forces, water, vector
+    elevation_rate = np.full(N, -1.2 * w * np.sin(w * t))
+    water = WaterKinematics(velocity, acceleration, pressure, elevation, elevation_rate)
+    vector = np.concatenate([velocity.T.ravel(), acceleration.T.ravel(), pressure, elevation, elevation_rate])
+    return forces, water, vector, elevation_rate[-1]
 
 
 def test_fmpy_equals_library_and_rolls_back(fmu_dir):
@@ -54,22 +55,24 @@ def test_fmpy_equals_library_and_rolls_back(fmu_dir):
         np.testing.assert_allclose(host.get_real_vr(vout), expected, rtol=1e-13, atol=1e-12)
         saved = None
         for k in range(60):
-            forces, water, vector = inputs_at(k * STEP_S, expected)
+            forces, water, vector, rate = inputs_at(k * STEP_S, expected)
             host.set_real_vr(vin, np.concatenate([forces.ravel(), vector]))
             if k == 40:
                 saved, saved_state, saved_outputs = host.fmu.getFMUstate(), state.copy(), expected
             host.step(STEP_S)
             state = model.advance(state, STEP_S, water, forces)
-            expected = library_outputs(model, state, water.elevation_m[-1])
+            # the water points are laid for the surface one step on: eta + h d(eta)/dt
+            expected = library_outputs(model, state, water.elevation_m[-1] + STEP_S * rate)
             np.testing.assert_allclose(host.get_real_vr(vout), expected, rtol=1e-12, atol=1e-9)
         assert abs(expected[24]) > 1.0          # it moved (surge, m)
         # roll back to step 40 and redo one step: the same outputs
         host.fmu.setFMUstate(saved)
         host.steps = 40
-        forces, water, vector = inputs_at(40 * STEP_S, saved_outputs)
+        forces, water, vector, rate = inputs_at(40 * STEP_S, saved_outputs)
         host.set_real_vr(vin, np.concatenate([forces.ravel(), vector]))
         host.step(STEP_S)
-        again = library_outputs(model, model.advance(saved_state, STEP_S, water, forces), water.elevation_m[-1])
+        again = library_outputs(model, model.advance(saved_state, STEP_S, water, forces),
+                                water.elevation_m[-1] + STEP_S * rate)
         np.testing.assert_allclose(host.get_real_vr(vout), again, rtol=1e-12, atol=1e-9)
         host.fmu.freeFMUstate(saved)
     finally:
@@ -132,3 +135,11 @@ def test_bad_input_is_logged_outputs_stay_finite(fmu_dir, capfd, name, value, me
         host.close()
     log = capfd.readouterr().out
     assert message in log and "t = 0.1 s" in log
+
+
+def test_outputs_read_in_initialization_mode_are_those_of_the_values_set(fmu_dir):
+    from fmu_checks import outputs_in_initialization_mode
+
+    during, after = outputs_in_initialization_mode(fmu_dir / "Hull.fmu", PARAMETERS, OUTPUTS)
+    np.testing.assert_allclose(during, after, rtol=1e-13, atol=1e-12)
+    assert during[OUTPUTS.index("surge")] == pytest.approx(2.0)   # initial_surge, not the default 0

@@ -120,3 +120,18 @@ def test_faults_discard_the_step_with_a_message(fmu_dir, capfd, parameters, inpu
         host.close()
     log = capfd.readouterr().out
     assert message in log and "MooringLine" in log and " at t = " in log
+
+
+def test_outputs_read_in_initialization_mode_are_those_of_the_values_set(fmu_dir):
+    # a master that exchanges during initialization (libcosim) must see the line's static force at
+    # the fairlead it set, not the build-time defaults
+    from fmu_checks import outputs_in_initialization_mode
+
+    fairlead = {"fairlead_x": -35.0, "fairlead_y": 4.0, "fairlead_z": -104.0}
+    outputs = ["fairlead_fx", "fairlead_fy", "fairlead_fz", "fairlead_tension", "water_node_z[1]"]
+    for mode in ("dynamic", "quasi_static"):
+        during, after = outputs_in_initialization_mode(fmu_dir / "MooringLine.fmu", {"mode": mode, **fairlead},
+                                                       outputs)
+        np.testing.assert_allclose(during, after, rtol=1e-12)
+        assert during[4] == pytest.approx(-104.0)     # the top water node is the fairlead set
+        assert abs(during[3] - ref.PRETENSION_N) > 1e5  # 15 m off the rest position: not the default tension

@@ -366,3 +366,15 @@ def test_current_profile_validation():
         CurrentProfile.uniform(-1.3)
     with pytest.raises(InputError, match=r"heading_rad = inf rad is out of range: must be a finite number"):
         CurrentProfile.uniform(1.3, heading_rad=np.inf)
+
+
+@pytest.mark.parametrize("t", [100.0, 399.9, 1234.5])   # inside the ramp, at its end, after it
+def test_elevation_rate_is_the_time_derivative_of_the_elevation(t):
+    field = _reference_field(3)
+    x = np.array([-30.0, 0.0, 17.0, 250.0])
+    pts = np.column_stack([x, 0.3 * x, np.full(4, -50.0)])
+    rate = field.kinematics(t, pts).elevation_rate_m_s
+    dt = 1e-3   # central difference: error (dt^2 / 6) eta''' ~ 1e-7 m/s here
+    numeric = (field.elevation(t + dt, x, 0.3 * x) - field.elevation(t - dt, x, 0.3 * x)) / (2 * dt)
+    np.testing.assert_allclose(rate, numeric, rtol=0, atol=1e-6)
+    assert np.max(np.abs(rate)) > 0.1

@@ -44,7 +44,8 @@ def query_points(t_s):
 
 def library_outputs(field, t_s, points):
     kin = field.kinematics(t_s, points)
-    columns = [kin.elevation_m, *kin.velocity_m_s.T, *kin.acceleration_m_s2.T, kin.dynamic_pressure_Pa]
+    columns = [kin.elevation_m, *kin.velocity_m_s.T, *kin.acceleration_m_s2.T, kin.dynamic_pressure_Pa,
+               kin.elevation_rate_m_s]
     origin = field.elevation(t_s, np.zeros(1), np.zeros(1))
     return np.concatenate([origin] + columns)
 

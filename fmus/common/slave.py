@@ -4,7 +4,9 @@ A subclass of :class:`TableSlave` names its :class:`~.variables.VariableTable` a
 the life cycle in plain Python (OpenFAST style):
 
 * ``setup(parameters)``: build the physics object from the parameter values (a dict keyed by
-  variable name). Called once, when the master leaves initialization mode.
+  variable name). Called when the master leaves initialization mode, or before, when it reads
+  outputs in initialization mode (then with the values set so far, again whenever they change,
+  and not again on leaving the mode if they did not).
 * ``advance(time_s, step_s)``: advance the physics from ``time_s`` to ``time_s + step_s``
   with the inputs held as they were set before the step.
 * ``update_outputs(time_s)``: write the outputs for the current time into ``self.real``.
@@ -68,6 +70,9 @@ class TableSlave(Fmi2Slave):
         self._inputs_changed = True
         self._real_output_vrs = np.array([i for i, v in enumerate(table) if v.causality == "output"
                                           and v.type == "Real"], dtype=int)
+        self._start_vrs = np.array([i for i, v in enumerate(table) if v.causality in ("parameter", "input")
+                                    and v.type == "Real"], dtype=int)
+        self._initial_key = self._failed_key = None
         for vr, var in enumerate(table):
             if var.type == "Real":
                 self.real[vr] = var.default
@@ -110,10 +115,34 @@ class TableSlave(Fmi2Slave):
         self.time_s = float(start_time)
 
     def exit_initialization_mode(self):
+        if self._initial_key is not None and self._initial_key == self._start_key():
+            self.initialized = True  # set up in initialization mode with these very values
+            self._guard(self._evaluate_outputs)
+            return
         parameters = {v.name: self.value(v.name) for v in self.table.select("parameter")}
         if self._guard(self.setup, parameters):
             self.initialized = True
             self._guard(self._evaluate_outputs)
+
+    def _start_key(self):
+        """The parameter and input values now (what setup depends on)."""
+        return self.real[self._start_vrs].tobytes(), tuple(sorted(self.other.items()))
+
+    def _initial_outputs(self) -> None:
+        """Outputs read in initialization mode: those of the parameters and start values set so far
+        (a master such as libcosim exchanges values before leaving the mode). Values that do not
+        make a model yet leave the start values in place, silently: leaving the mode reports them."""
+        key = self._start_key()
+        if key == self._initial_key or key == self._failed_key:
+            return
+        parameters = {v.name: self.value(v.name) for v in self.table.select("parameter")}
+        try:
+            self.setup(parameters)
+            self.update_outputs(self.time_s)
+        except Exception:  # noqa: BLE001 - incomplete values; exit_initialization_mode reports them
+            self._failed_key, self._initial_key = key, None
+            return
+        self._initial_key = key
 
     def do_step(self, current_time: float, step_size: float) -> bool:
         if self.fault is not None:
@@ -128,7 +157,9 @@ class TableSlave(Fmi2Slave):
         return self._guard(self._evaluate_outputs)
 
     def get_real(self, vrs):
-        if self.feedthrough and self._inputs_changed and self.initialized and self.fault is None:
+        if not self.initialized and self.fault is None:
+            self._initial_outputs()
+        elif self.feedthrough and self._inputs_changed and self.fault is None:
             self._guard(self._evaluate_outputs)
         return self.real[vrs].tolist()
 

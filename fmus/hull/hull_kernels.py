@@ -216,29 +216,32 @@ def state_derivative(y, hydro, unit, strip_u, a_sum, a_unit_sum, keel_u, keel_a,
 
 
 @njit(cache=True)
-def advance_rk4(y, duration_s, n_steps, hydro, unit, strip_u, a_sum, a_unit_sum, keel_u, keel_a, keel_p, surface_z,
-                mass, inertia_body, seabed_z, held_force, held_c):
+def advance_rk4(y, duration_s, n_steps, surface_rate, hydro, unit, strip_u, a_sum, a_unit_sum, keel_u, keel_a,
+                keel_p, surface_z, mass, inertia_body, seabed_z, held_force, held_c):
     """The state after duration_s (s) in n_steps classical fourth-order Runge-Kutta steps with every
-    input held; returns (status, state): on a failure the status and the stage state where it failed."""
+    input held but the surface, which moves on its tangent, surface_z + surface_rate t (m, m/s), so
+    the wetted length follows eta within the step; returns (status, state): on a failure the status
+    and the stage state where it failed."""
     h = duration_s / n_steps
-    args = (hydro, unit, strip_u, a_sum, a_unit_sum, keel_u, keel_a, keel_p, surface_z, mass, inertia_body,
-            seabed_z, held_force, held_c)
+    water = (hydro, unit, strip_u, a_sum, a_unit_sum, keel_u, keel_a, keel_p)
+    body = (mass, inertia_body, seabed_z, held_force, held_c)
     k1, k2, k3, k4 = np.empty(12), np.empty(12), np.empty(12), np.empty(12)
     y = y.copy()
-    for _ in range(n_steps):
-        status = state_derivative(y, *args, k1)
+    for i in range(n_steps):
+        eta0 = surface_z + surface_rate * (i * h)
+        status = state_derivative(y, *water, eta0, *body, k1)
         if status != OK:
             return status, y
         ys = y + (0.5 * h) * k1
-        status = state_derivative(ys, *args, k2)
+        status = state_derivative(ys, *water, eta0 + 0.5 * h * surface_rate, *body, k2)
         if status != OK:
             return status, ys
         ys = y + (0.5 * h) * k2
-        status = state_derivative(ys, *args, k3)
+        status = state_derivative(ys, *water, eta0 + 0.5 * h * surface_rate, *body, k3)
         if status != OK:
             return status, ys
         ys = y + h * k3
-        status = state_derivative(ys, *args, k4)
+        status = state_derivative(ys, *water, eta0 + h * surface_rate, *body, k4)
         if status != OK:
             return status, ys
         y = y + (h / 6.0) * (k1 + 2.0 * (k2 + k3) + k4)

@@ -14,8 +14,10 @@ the reference case); both are evaluated by the compiled kernels of :mod:`.hull_k
 Inputs are held over :meth:`HullModel.advance`: the fairlead forces, and the water kinematics of
 each strip by strip index, the strips being re-laid over the wetted length at every Runge-Kutta
 stage. The surface elevation at the hull, eta, is that of the top strip's water point (its (x, y)
-is within L tan(alpha) / (2n) of the axis' crossing of the surface: 0.2 m for 39 strips at 5 deg).
-Still water is all-zero water kinematics.
+is within L tan(alpha) / (2n) of the axis' crossing of the surface: 0.2 m for 39 strips at 5 deg);
+given its rate d(eta)/dt, the surface moves on its tangent eta + t d(eta)/dt over the step, so the
+wetted length follows it (held still, it lags half a step behind the sea, which shows as a mean
+force first order in the step). Still water is all-zero water kinematics.
 """
 from __future__ import annotations
 
@@ -42,12 +44,14 @@ class WaterKinematics(NamedTuple):
     acceleration_m_s2 : (n + 1, 3) local water acceleration, earth frame, m/s2.
     dynamic_pressure_Pa : (n + 1,) linear dynamic wave pressure, Pa.
     elevation_m : (n + 1,) surface elevation above still water at each point's (x, y), m.
+    elevation_rate_m_s : (n + 1,) its time derivative, m/s, or None (a surface held still over a step).
     """
 
     velocity_m_s: np.ndarray
     acceleration_m_s2: np.ndarray
     dynamic_pressure_Pa: np.ndarray
     elevation_m: np.ndarray
+    elevation_rate_m_s: np.ndarray | None = None
 
 
 class HullOutputs(NamedTuple):
@@ -182,6 +186,8 @@ class HullModel:
                   ("water_acceleration_m_s2", water.acceleration_m_s2, (n, 3), "m/s2"),
                   ("water_dynamic_pressure_Pa", water.dynamic_pressure_Pa, (n,), "Pa"),
                   ("water_elevation_m", water.elevation_m, (n,), "m"))
+        if water.elevation_rate_m_s is not None:
+            arrays += (("water_elevation_rate_m_s", water.elevation_rate_m_s, (n,), "m/s"),)
         total = 0.0
         for name, value, shape, _ in arrays:
             if np.shape(value) != shape:
@@ -245,7 +251,9 @@ class HullModel:
         forces = np.zeros((self.n_fairleads, 3)) if fairlead_forces_N is None else fairlead_forces_N
         forces = self.check_inputs(water, forces)
         n = max(1, int(math.ceil(duration_s / self.max_step_s - 1e-9)))   # equal steps of at most max_step_s
-        status, y = kernels.advance_rk4(np.asarray(state, dtype=float), duration_s, n, *self._held(water, forces))
+        rate = 0.0 if water.elevation_rate_m_s is None else float(water.elevation_rate_m_s[-1])
+        status, y = kernels.advance_rk4(np.asarray(state, dtype=float), duration_s, n, rate,
+                                        *self._held(water, forces))
         if status != kernels.OK:
             self._raise_state_error(y, float(water.elevation_m[-1]))
         if not np.all(np.isfinite(y)):

@@ -34,6 +34,8 @@ class Hull(TableSlave):
         self._motions = np.array([index(name) for name, _, _ in MOTIONS] + [index(name) for name in RATE_NAMES])
         self._wetted = index("wetted_length")
         self._surface = index(f"water_elevation[{n_strips + 1}]")  # eta at the hull: the top strip's
+        self._surface_rate = index(f"water_elevation_rate[{n_strips + 1}]")
+        self._last_step_s = 0.0
         self._points = [self.family(f"water_point_{a}") for a in "xyz"]
         self.model = None
         self.state = None
@@ -46,9 +48,11 @@ class Hull(TableSlave):
         real, w, n = self.real, self._water, self.n_strips + 1
         velocity = real[w["water_vx"].start:w["water_vz"].stop].reshape(3, n).T
         acceleration = real[w["water_ax"].start:w["water_az"].stop].reshape(3, n).T
-        return WaterKinematics(velocity, acceleration, real[w["water_pressure"]], real[w["water_elevation"]])
+        return WaterKinematics(velocity, acceleration, real[w["water_pressure"]], real[w["water_elevation"]],
+                               real[w["water_elevation_rate"]])
 
     def advance(self, time_s, step_s):
+        self._last_step_s = float(step_s)
         try:
             self.state = self.model.advance(self.state, step_s, self._water_inputs(),
                                             self.real[self._forces].reshape(N_LINES, 3))
@@ -57,7 +61,9 @@ class Hull(TableSlave):
 
     def update_outputs(self, time_s):
         real = self.real
-        surface_z = float(real[self._surface])
+        # the points are for the next evaluation of the waves, one step on: lay them for the surface
+        # predicted then (module docstring of the interface)
+        surface_z = float(real[self._surface]) + self._last_step_s * float(real[self._surface_rate])
         if not np.isfinite(surface_z):
             raise fmu_error(InputError("water_elevation_m", surface_z, "must be a finite number", "m",
                                        (self.n_strips,)))
@@ -70,8 +76,8 @@ class Hull(TableSlave):
             real[s] = points[:, k]
 
     def get_physics_state(self):
-        return None if self.state is None else self.state.copy()
+        return None if self.state is None else (self.state.copy(), self._last_step_s)
 
     def set_physics_state(self, state):
         if state is not None:
-            self.state = state.copy()
+            self.state, self._last_step_s = state[0].copy(), state[1]

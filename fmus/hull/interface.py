@@ -6,10 +6,14 @@ and still water it rises to its free-floating draft and oscillates in heave abou
 
 Water points. The hull outputs ``n_strips + 1`` earth-frame points (``water_point_*[i]``): i = 1 the
 keel centre, i = 2..n_strips + 1 the strip centres from the keel up, laid over the wetted length
-for the latest surface elevation input. A master evaluates Waves.fmu at them and sets its
-velocity, acceleration, dynamic pressure and elevation outputs as the hull's ``water_*[i]`` inputs,
-point for point; the surface elevation at the hull is ``water_elevation[n_strips + 1]`` (the top
-strip's). The default build has 39 strips: 40 points, the query points of the default Waves.fmu
+for the surface elevation predicted for the time the points are for: eta + h d(eta)/dt from the
+latest elevation and elevation-rate inputs and the last step h (0 before the first step). A
+master evaluates Waves.fmu at them and sets its velocity, acceleration, dynamic pressure,
+elevation and elevation-rate outputs as the hull's ``water_*[i]`` inputs, point for point; the
+surface elevation at the hull is ``water_elevation[n_strips + 1]`` (the top strip's), and so is
+its rate. (Laid for the elevation of the step before instead, the top strips' kinematics are taken
+off their centres by the change of eta over a step, in phase with d(eta)/dt: a spurious mean
+force, first order in h, that pulled the spar 10 m up-wave in the reference sea at h = 0.1 s.) The default build has 39 strips: 40 points, the query points of the default Waves.fmu
 (``moorcosim build-fmus`` builds the hull with one strip fewer than ``--waves-points``, so the two
 always match). Unconnected, the water inputs are 0: still water.
 
@@ -50,6 +54,7 @@ WATER_FAMILIES = (
     ("water_az", "m/s2", "water acceleration z, earth frame"),
     ("water_pressure", "Pa", "linear dynamic wave pressure"),
     ("water_elevation", "m", "surface elevation above still water at the (x, y) of"),
+    ("water_elevation_rate", "m/s", "time derivative of the surface elevation at the (x, y) of"),
 )
 
 
@@ -96,8 +101,8 @@ def hull_table(n_strips: int = DEFAULT_STRIPS) -> VariableTable:
             inputs.append(real(f"fairlead{j}_f{axis}", "input", "N", f"force of line {j} on its fairlead, {axis}, "
                                "earth frame", 0.0))
     for stem, unit, text in WATER_FAMILIES:
-        where = (f" water point i (only i = {n_points}, the top strip, is used)" if stem == "water_elevation"
-                 else ", at water point i")
+        where = (f" water point i (only i = {n_points}, the top strip, is used)"
+                 if stem.startswith("water_elevation") else ", at water point i")
         for i in range(1, n_points + 1):
             inputs.append(real(f"{stem}[{i}]", "input", unit, text + where, 0.0))
     outputs = []

@@ -25,6 +25,7 @@ OUTPUT_FAMILIES = (
     ("acceleration_y", "m/s2", "water particle acceleration, y (0 above the surface)"),
     ("acceleration_z", "m/s2", "water particle acceleration, z (0 above the surface)"),
     ("dynamic_pressure", "Pa", "linear dynamic wave pressure (0 above the surface)"),
+    ("elevation_rate", "m/s", "time derivative of the surface elevation at the point's (x, y)"),
 )
 
 

@@ -55,16 +55,17 @@ __all__ = ["WaveField", "WaveKinematics"]
 
 
 @njit(cache=True)
-def _kinematics_kernel(along, z, k, time_phase, amplitude, w_vel, w_acc, w_pressure, exp_2kh, h, r, cos_b, sin_b,
-                       current_z, current_speed, cos_c, sin_c):
+def _kinematics_kernel(along, z, k, time_phase, amplitude, omega, w_vel, w_acc, w_pressure, exp_2kh, h, r, r_rate,
+                       cos_b, sin_b, current_z, current_speed, cos_c, sin_c):
     """The sums of the module docstring at n points (compiled).
 
     along (n,): x cos b + y sin b, m; z (n,), m (>= -h); per component (m,): wavenumber k, the
-    time part of the phase (phi - omega t) mod 2 pi, amplitude, the velocity, acceleration and
-    pressure weights with their depth denominators folded in, e^{-2kh}; ramp value r; wave heading (cos b,
-    sin b); the current profile's levels (L,) (increasing; L = 0: no current), speeds and heading
-    (cos, sin). Returns eta (n,), velocity (n, 3) (waves and current), acceleration (n, 3), p_d (n,)
-    and wet (n,) bool; dry points get zeros.
+    time part of the phase (phi - omega t) mod 2 pi, amplitude, angular frequency, the velocity,
+    acceleration and pressure weights with their depth denominators folded in, e^{-2kh}; ramp value
+    r and its rate dr/dt (1/s); wave heading (cos b, sin b); the current profile's levels (L,) (increasing; L = 0: no current), speeds and heading
+    (cos, sin). Returns eta (n,), d eta/dt (n,) (r sum a omega sin(theta) + dr/dt sum a cos(theta)),
+    velocity (n, 3) (waves and current), acceleration (n, 3), p_d (n,) and wet (n,) bool; dry points
+    get zeros except eta and d eta/dt.
 
     Per point, loops over the components: (1) cos and sin of the phase (vectorised,
     :func:`.vector_math.sincos`), then eta, which sets the Wheeler coordinate z'; (2) the depth
@@ -74,7 +75,7 @@ def _kinematics_kernel(along, z, k, time_phase, amplitude, w_vel, w_acc, w_press
     instead, which keeps its digits; (3) the weighted sums.
     """
     n, m = along.shape[0], k.shape[0]
-    eta, p_d = np.zeros(n), np.zeros(n)
+    eta, eta_rate, p_d = np.zeros(n), np.zeros(n), np.zeros(n)
     velocity, acceleration = np.zeros((n, 3)), np.zeros((n, 3))
     wet = np.zeros(n, dtype=np.bool_)
     cos_t, sin_t = np.empty(m), np.empty(m)
@@ -84,9 +85,11 @@ def _kinematics_kernel(along, z, k, time_phase, amplitude, w_vel, w_acc, w_press
         a = along[i]
         for j in range(m):
             sin_t[j], cos_t[j] = sincos(k[j] * a + time_phase[j])
-        e = 0.0
+        e = e_rate = 0.0
         for j in range(m):
             e += amplitude[j] * cos_t[j]
+            e_rate += amplitude[j] * omega[j] * sin_t[j]
+        eta_rate[i] = r * e_rate + r_rate * e
         e *= r
         eta[i] = e
         if not (z[i] <= e and e > -h):
@@ -119,7 +122,7 @@ def _kinematics_kernel(along, z, k, time_phase, amplitude, w_vel, w_acc, w_press
         acceleration[i, 1] = r * ah * sin_b
         acceleration[i, 2] = r * az
         p_d[i] = r * pd
-    return eta, velocity, acceleration, p_d, wet
+    return eta, eta_rate, velocity, acceleration, p_d, wet
 
 
 SEABED_TOLERANCE_M = 1e-9      # points this far below the seabed are treated as on it (rounding)
@@ -131,6 +134,7 @@ class WaveKinematics(NamedTuple):
     """Wave kinematics at n points (earth frame, SI).
 
     elevation_m : (n,) surface elevation eta above still water at the points' (x, y), m.
+    elevation_rate_m_s : (n,) its time derivative d eta/dt at the points' (x, y), m/s (ramp included).
     velocity_m_s : (n, 3) fluid velocity (waves + current), m/s; zero at dry points.
     acceleration_m_s2 : (n, 3) local fluid acceleration, m/s2; zero at dry points.
     dynamic_pressure_Pa : (n,) dynamic pressure p_d (total = -rho g z + p_d), Pa; zero at dry points.
@@ -138,6 +142,7 @@ class WaveKinematics(NamedTuple):
     """
 
     elevation_m: np.ndarray
+    elevation_rate_m_s: np.ndarray
     velocity_m_s: np.ndarray
     acceleration_m_s2: np.ndarray
     dynamic_pressure_Pa: np.ndarray
@@ -244,6 +249,12 @@ class WaveField:
             return 1.0
         return 0.5 * (1.0 - np.cos(np.pi * t / self.ramp_duration_s))
 
+    def _ramp_rate(self, t: float) -> float:
+        """dr/dt = pi / (2 T_ramp) sin(pi t / T_ramp) for 0 <= t < T_ramp, else 0 (1/s)."""
+        if self.ramp_duration_s == 0.0 or t >= self.ramp_duration_s:
+            return 0.0
+        return 0.5 * np.pi / self.ramp_duration_s * np.sin(np.pi * t / self.ramp_duration_s)
+
     def ramp(self, t_s) -> float:
         """Start-up ramp r(t) = 0.5 (1 - cos(pi t / T_ramp)) for 0 <= t < T_ramp, else 1 (t in s, >= 0)."""
         return float(self._ramp_value(self._time(t_s)))
@@ -315,7 +326,8 @@ class WaveField:
 
         r = self._ramp_value(t)
         time_phase = np.mod(self._phase - self._omega * t, 2.0 * np.pi)   # (m,), reduced once
-        eta, velocity, acceleration, p_dyn, wet = _kinematics_kernel(
-            x * self._cos_b + y * self._sin_b, z, self._k, time_phase, self._amplitude, self._w_vel, self._w_acc,
-            self._w_pressure, self._exp_2kh, h, r, self._cos_b, self._sin_b, *self._current)
-        return WaveKinematics(eta, velocity, acceleration, p_dyn, wet)
+        eta, eta_rate, velocity, acceleration, p_dyn, wet = _kinematics_kernel(
+            x * self._cos_b + y * self._sin_b, z, self._k, time_phase, self._amplitude, self._omega, self._w_vel,
+            self._w_acc, self._w_pressure, self._exp_2kh, h, r, self._ramp_rate(t), self._cos_b, self._sin_b,
+            *self._current)
+        return WaveKinematics(eta, eta_rate, velocity, acceleration, p_dyn, wet)

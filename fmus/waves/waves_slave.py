@@ -46,3 +46,4 @@ class Waves(TableSlave):
         real[out["acceleration_x"]], real[out["acceleration_y"]], real[out["acceleration_z"]] = \
             kin.acceleration_m_s2.T
         real[out["dynamic_pressure"]] = kin.dynamic_pressure_Pa
+        real[out["elevation_rate"]] = kin.elevation_rate_m_s
