@@ -107,7 +107,11 @@ def fixed_step_plan(plan: AnalysisPlan) -> AnalysisPlan:
     others' outputs of t_k, then all step). Runs in the built-in master (:func:`.analyses.run_plan`)."""
     _check_fmus_only(plan)
     order = tuple(name for group in plan.groups for name in group)
-    return dataclasses.replace(plan, connections=tuple(fixed_step_connections(plan)), groups=(order,))
+    # the waves take the hull's water points one step later than in the built-in master
+    instances = tuple(dataclasses.replace(i, parameters={**i.parameters, "surface_lead_steps": 2})
+                      if i.fmu == "Hull.fmu" else i for i in plan.instances)
+    return dataclasses.replace(plan, instances=instances, connections=tuple(fixed_step_connections(plan)),
+                               groups=(order,))
 
 
 def _check_fmus_only(plan: AnalysisPlan) -> None:
@@ -131,7 +135,7 @@ def output_start_values(plan: AnalysisPlan, fmu_dir) -> dict[str, dict[str, floa
             names.append(c.source_variable)
     sims = {}
     try:
-        for instance in plan.instances:
+        for instance in jacobi.instances:
             sims[instance.name] = FmpyHost(Path(fmu_dir) / instance.fmu, instance.parameters,
                                            instance_name=instance.name)
         Master(sims, jacobi.connections, plan.macro_step_s, jacobi.groups).initialize()
@@ -371,7 +375,7 @@ def export_plan(plan: AnalysisPlan, fmu_dir, out_dir) -> Export:
     variables = {i.name: {v.name: v for v in model_descriptions[i.fmu].modelVariables} for i in plan.instances}
     connections = fixed_step_connections(plan)
     _check_connections(connections, variables)
-    start = _start_values(plan, output_start_values(plan, fmu_dir))
+    start = _start_values(fixed_step_plan(plan), output_start_values(plan, fmu_dir))
     for name, values in start.items():
         for variable in values:
             if variable not in variables[name]:

@@ -126,20 +126,16 @@ def test_libcosim_and_the_built_in_master_differ_by_no_more_than_their_first_ord
         assert np.max(np.abs(j - g)) > 0  # two schemes: not the same numbers
 
 
-def test_the_standard_deviations_agree_line1_tension_within_2_percent(runs):
-    """std_total over the record after the ramp. Line-1 tension: within 2 % (the issue's figure;
-    1.7 % found). Surge: within the Richardson bound of the two schemes' std (4 % found at
-    h = 0.1 s over this record; the surge is the quantity most sensitive to the step, through the
-    water being evaluated at the hull's points of the step before, docs/fmu-reuse.md)."""
-    def std(engine, h, quantity):
-        stats, _, _ = run_statistics(runs[(engine, h)], RAMP_S)
+def test_the_standard_deviations_of_line1_tension_and_surge_agree_within_2_percent(runs):
+    """std_total over the record after the ramp, within 2 % (the issue's figure). Found: tension
+    +0.8 %, surge -0.3 %. (Before Hull.fmu laid its water points for the Jacobi master's later
+    evaluation of the waves, ``surface_lead_steps = 2`` in the export, surge differed by 6 %.)"""
+    def std(engine, quantity):
+        stats, _, _ = run_statistics(runs[(engine, H_S)], RAMP_S)
         return stats[quantity]["std_total"]
 
-    lc, bi = std("libcosim", H_S, "line1_tension"), std("builtin", H_S, "line1_tension")
-    assert lc == pytest.approx(bi, rel=0.02)
-    j, g = std("libcosim", H_S, "surge"), std("builtin", H_S, "surge")
-    j2, g2 = std("libcosim", H_S / 2, "surge"), std("builtin", H_S / 2, "surge")
-    assert abs(j - g) <= 2 * abs(j - j2) + 2 * abs(g - g2)
+    for quantity in ("line1_tension", "surge"):
+        assert std("libcosim", quantity) == pytest.approx(std("builtin", quantity), rel=0.02), quantity
 
 
 # ------------------------------------------------------------------------------ bad input

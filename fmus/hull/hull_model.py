@@ -149,6 +149,21 @@ class HullModel:
         """(n + 1, 3) earth-frame water points (keel centre, strip centres) for the surface at z = surface_z_m."""
         return self.hydro.water_points(state[POSITION], rotation_matrix(state[EULER]), float(surface_z_m))
 
+    def water_points_ahead(self, state, surface_z_m: float, surface_rate_m_s: float, step_s: float,
+                           lead_steps: int) -> np.ndarray:
+        """(n + 1, 3) water points for a master that evaluates the waves at them ``lead_steps`` steps
+        of ``step_s`` (s) after the surface elevation ``surface_z_m`` (m, rate ``surface_rate_m_s``,
+        m/s) was computed and (lead_steps - 1) steps after this state: laid for the surface
+        eta + lead h d(eta)/dt on the hull moved on its velocity and Euler-angle rates by
+        (lead - 1) h (first order; lead = 1: the hull as it is)."""
+        y = np.asarray(state, dtype=float)
+        ahead = (lead_steps - 1) * step_s
+        if ahead > 0.0:
+            y = y.copy()
+            y[POSITION] += ahead * y[VELOCITY]
+            y[EULER] += ahead * euler_rates(y[EULER], y[OMEGA])
+        return self.water_points(y, surface_z_m + lead_steps * step_s * surface_rate_m_s)
+
     def wetted_length_m(self, state, surface_z_m: float = 0.0) -> float:
         """Wetted length along the axis from the keel to the surface z = surface_z_m, m."""
         return self.hydro.wetted_length(state[POSITION], rotation_matrix(state[EULER]), float(surface_z_m))

@@ -11,7 +11,7 @@ to this file when it bakes in the build-time arguments.
 import numpy as np
 
 from moorcosim.fmus.common.slave import TableSlave
-from moorcosim.fmus.common.validation import InputError
+from moorcosim.fmus.common.validation import InputError, check_integer
 from moorcosim.fmus.hull.hull_model import WaterKinematics
 from moorcosim.fmus.hull.interface import (RATE_NAMES, DEFAULT_STRIPS, MOTIONS, N_LINES, WATER_FAMILIES, build_hull,
                                            fmu_error, hull_table)
@@ -42,6 +42,7 @@ class Hull(TableSlave):
 
     def setup(self, parameters):
         self.model, self.state = build_hull(parameters, self.n_strips)
+        self._lead_steps = check_integer("surface_lead_steps", parameters["surface_lead_steps"], 0, 10)
 
     def _water_inputs(self) -> WaterKinematics:
         # the families are contiguous, x, y, z in turn: (3, n) blocks viewed as (n, 3)
@@ -61,17 +62,18 @@ class Hull(TableSlave):
 
     def update_outputs(self, time_s):
         real = self.real
-        # the points are for the next evaluation of the waves, one step on: lay them for the surface
-        # predicted then (module docstring of the interface)
-        surface_z = float(real[self._surface]) + self._last_step_s * float(real[self._surface_rate])
-        if not np.isfinite(surface_z):
+        surface_z, surface_rate = float(real[self._surface]), float(real[self._surface_rate])
+        if not (np.isfinite(surface_z) and np.isfinite(surface_rate)):
             raise fmu_error(InputError("water_elevation_m", surface_z, "must be a finite number", "m",
                                        (self.n_strips,)))
-        out = self.model.outputs(self.state, surface_z)
+        # outputs at the end of the step: the surface then, eta one step on (the inputs are of its start)
+        out = self.model.outputs(self.state, surface_z + self._last_step_s * surface_rate)
         real[self._fairlead_out] = np.hstack([out.fairlead_positions_m, out.fairlead_velocities_m_s]).ravel()
         real[self._motions] = np.concatenate([out.offsets, out.rates])
         real[self._wetted] = out.wetted_length_m
-        points = out.water_points_m
+        # the points are for the master's next evaluation of the waves: lay them for then (interface docs)
+        points = self.model.water_points_ahead(self.state, surface_z, surface_rate, self._last_step_s,
+                                               self._lead_steps)
         for k, s in enumerate(self._points):
             real[s] = points[:, k]
 

@@ -6,8 +6,12 @@ and still water it rises to its free-floating draft and oscillates in heave abou
 
 Water points. The hull outputs ``n_strips + 1`` earth-frame points (``water_point_*[i]``): i = 1 the
 keel centre, i = 2..n_strips + 1 the strip centres from the keel up, laid over the wetted length
-for the surface elevation predicted for the time the points are for: eta + h d(eta)/dt from the
-latest elevation and elevation-rate inputs and the last step h (0 before the first step). A
+for the surface elevation predicted for the time the waves will be evaluated at them: eta +
+n h d(eta)/dt from the latest elevation and elevation-rate inputs, the last step h (0 before the
+first step) and n = ``surface_lead_steps``: 1 when the master steps the waves after the hull with
+its new points (moorcosim's Gauss-Seidel master), 2 under a fixed-step Jacobi master (libcosim:
+the waves take the points one step later and are evaluated at the end of their own step; the
+points are then also laid on the hull moved on by one step of its velocity). A
 master evaluates Waves.fmu at them and sets its velocity, acceleration, dynamic pressure,
 elevation and elevation-rate outputs as the hull's ``water_*[i]`` inputs, point for point; the
 surface elevation at the hull is ``water_elevation[n_strips + 1]`` (the top strip's), and so is
@@ -31,7 +35,7 @@ import math
 
 from ..common import reference_case as ref
 from ..common.validation import InputError
-from ..common.variables import VariableTable, real
+from ..common.variables import VariableTable, integer, real
 
 #: Morison strips of the default build: with the keel point, the 40 query points of the default Waves.fmu.
 DEFAULT_STRIPS = 39
@@ -83,6 +87,10 @@ def hull_table(n_strips: int = DEFAULT_STRIPS) -> VariableTable:
         real("rho", "parameter", "kg/m3", "water density, > 0", ref.WATER_DENSITY_KG_M3),
         real("g", "parameter", "m/s2", "acceleration of gravity, > 0", ref.GRAVITY_M_S2),
         real("depth", "parameter", "m", "water depth (seabed at z = -depth), > draft", ref.WATER_DEPTH_M),
+        integer("surface_lead_steps", "parameter",
+                "macro steps between the elevation input and the master's next evaluation of the waves at "
+                "the water points: 1 for a master that steps the waves after the hull (moorcosim's), 2 for a "
+                "fixed-step Jacobi master (libcosim), in [0, 10]", 1),
         real("hull_dt", "parameter", "s", "largest Runge-Kutta step; an FMU step takes ceil(h / hull_dt) equal "
              "steps, > 0", HULL_DT_S),
     ]
