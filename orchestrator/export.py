@@ -52,7 +52,7 @@ from xml.etree import ElementTree as ET
 
 from .analyses import AnalysisPlan, plan_analysis
 from .master import Connection
-from .osp_ports import leaf_variables, variable_groups, write_osp_model_description
+from .osp_ports import base_unit_attributes, leaf_variables, variable_groups, write_osp_model_description
 
 __all__ = ["EXPORTABLE", "OSP_SS_NAMESPACE", "SSP_NAMESPACES", "Export", "fixed_step_connections", "fixed_step_plan",
            "output_start_values", "export_plan", "export_system", "group_connections"]
@@ -272,14 +272,8 @@ def _units_element(parent: ET.Element, tag: str, used: set, model_descriptions) 
         return
     element = ET.SubElement(parent, _ssp(tag))
     for name in sorted(used):
-        base = units[name]
-        attributes = {k: str(getattr(base, k)) for k in ("kg", "m", "s", "A", "K", "mol", "cd", "rad")
-                      if getattr(base, k)}
-        if base.factor != 1.0:
-            attributes["factor"] = repr(float(base.factor))
-        if base.offset != 0.0:
-            attributes["offset"] = repr(float(base.offset))
-        ET.SubElement(ET.SubElement(element, _ssp("ssc:Unit"), name=name), _ssp("ssc:BaseUnit"), attributes)
+        ET.SubElement(ET.SubElement(element, _ssp("ssc:Unit"), name=name), _ssp("ssc:BaseUnit"),
+                      base_unit_attributes(units[name]))
 
 
 def _parameter_set(instance: str, values: dict, variables: dict, model_descriptions) -> ET.ElementTree:

@@ -152,6 +152,17 @@ def _waves_groups(names: set) -> list[Group]:
 _GROUPS = {"Hull": _hull_groups, "MooringLine": _line_groups, "Waves": _waves_groups}
 
 
+def base_unit_attributes(base) -> dict[str, str]:
+    """The XML attributes of an FMI BaseUnit (FMPy's): the non-zero SI exponents, and factor and
+    offset when they are not 1 and 0 (the same in OSP-IS and SSP unit definitions)."""
+    attributes = {k: str(getattr(base, k)) for k in ("kg", "m", "s", "A", "K", "mol", "cd", "rad") if getattr(base, k)}
+    if base.factor != 1.0:
+        attributes["factor"] = repr(float(base.factor))
+    if base.offset != 0.0:
+        attributes["offset"] = repr(float(base.offset))
+    return attributes
+
+
 def variable_groups(model_description) -> list[Group]:
     """The OSP-IS variable groups of a moorcosim FMU (module docstring), from its FMPy model
     description; in the element order the schema prescribes. ValueError for another model."""
@@ -194,14 +205,7 @@ def osp_model_description(model_description) -> ET.ElementTree:
         if unit.name not in used:
             continue
         u = ET.SubElement(definitions, _q("Unit"), name=unit.name)
-        base = unit.baseUnit
-        exponents = {k: str(getattr(base, k)) for k in ("kg", "m", "s", "A", "K", "mol", "cd", "rad")
-                     if getattr(base, k)}
-        if base.factor != 1.0:
-            exponents["factor"] = repr(float(base.factor))
-        if base.offset != 0.0:
-            exponents["offset"] = repr(float(base.offset))
-        ET.SubElement(u, _q("BaseUnit"), exponents)
+        ET.SubElement(u, _q("BaseUnit"), base_unit_attributes(unit.baseUnit))
     variable_groups_element = ET.SubElement(root, _q("VariableGroups"))
     for group in groups:
         _group_element(variable_groups_element, group, units)
