@@ -17,9 +17,10 @@ elevation and elevation-rate outputs as the hull's ``water_*[i]`` inputs, point 
 surface elevation at the hull is ``water_elevation[n_strips + 1]`` (the top strip's), and so is
 its rate. (Laid for the elevation of the step before instead, the top strips' kinematics are taken
 off their centres by the change of eta over a step, in phase with d(eta)/dt: a spurious mean
-force, first order in h, that pulled the spar 10 m up-wave in the reference sea at h = 0.1 s.) The default build has 39 strips: 40 points, the query points of the default Waves.fmu
-(``moorcosim build-fmus`` builds the hull with one strip fewer than ``--waves-points``, so the two
-always match). Unconnected, the water inputs are 0: still water.
+force, first order in h, that pulled the spar 10 m up-wave in the reference sea at h = 0.1 s.)
+The default build has 39 strips (``moorcosim build-fmus --hull-strips N``): 40 points, the first
+40 query points of the default Waves.fmu (56: the other 16 serve the lines' water nodes).
+Unconnected, the water inputs are 0: still water.
 
 Radius of gyration in yaw (not published): 14.33 m, that of a uniform solid cylinder of the hull's
 radius, R / sqrt(2). The published mass includes the entrapped water and ballast, which fill the
@@ -37,7 +38,7 @@ from ..common import reference_case as ref
 from ..common.validation import InputError
 from ..common.variables import VariableTable, integer, real
 
-#: Morison strips of the default build: with the keel point, the 40 query points of the default Waves.fmu.
+#: Morison strips of the default build: with the keel point, 40 water points.
 DEFAULT_STRIPS = 39
 N_LINES = 4
 #: uniform solid cylinder of the hull's radius (module docstring)
