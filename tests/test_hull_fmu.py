@@ -119,6 +119,8 @@ def test_bad_parameter_is_logged_and_the_step_discarded(fmu_dir, capfd, paramete
     ("fairlead1_fx", float("inf"), "fairlead1_fx = inf N is out of range: must be a finite number"),
     ("water_vx[5]", float("nan"), "water_vx[5] = nan m/s is out of range: must be a finite number"),
     ("water_pressure[1]", float("inf"), "water_pressure[1] = inf Pa is out of range: must be a finite number"),
+    ("water_elevation_rate[40]", float("nan"),
+     "water_elevation_rate[40] = nan m/s is out of range: must be a finite number"),
 ])
 def test_bad_input_is_logged_outputs_stay_finite(fmu_dir, capfd, name, value, message):
     host = FmpyHost(fmu_dir / "Hull.fmu")

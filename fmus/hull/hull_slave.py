@@ -63,9 +63,10 @@ class Hull(TableSlave):
     def update_outputs(self, time_s):
         real = self.real
         surface_z, surface_rate = float(real[self._surface]), float(real[self._surface_rate])
-        if not (np.isfinite(surface_z) and np.isfinite(surface_rate)):
-            raise fmu_error(InputError("water_elevation_m", surface_z, "must be a finite number", "m",
-                                       (self.n_strips,)))
+        for name, value, unit in (("water_elevation_m", surface_z, "m"), ("water_elevation_rate_m_s", surface_rate,
+                                                                          "m/s")):
+            if not np.isfinite(value):
+                raise fmu_error(InputError(name, value, "must be a finite number", unit, (self.n_strips,)))
         # outputs at the end of the step: the surface then, eta one step on (the inputs are of its start)
         out = self.model.outputs(self.state, surface_z + self._last_step_s * surface_rate)
         real[self._fairlead_out] = np.hstack([out.fairlead_positions_m, out.fairlead_velocities_m_s]).ravel()

@@ -151,7 +151,8 @@ _FMU_NAMES = {
 }
 _WATER_NAMES = {"water_velocity_m_s": ("water_vx", "water_vy", "water_vz"),
                 "water_acceleration_m_s2": ("water_ax", "water_ay", "water_az"),
-                "water_dynamic_pressure_Pa": ("water_pressure",), "water_elevation_m": ("water_elevation",)}
+                "water_dynamic_pressure_Pa": ("water_pressure",), "water_elevation_m": ("water_elevation",),
+                "water_elevation_rate_m_s": ("water_elevation_rate",)}
 _INITIAL = [f"initial_{name}" for name, _, _ in MOTIONS]
 _INITIAL_RATES = [f"initial_{rate}" for rate in RATE_NAMES]
 
