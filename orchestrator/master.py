@@ -127,6 +127,8 @@ class Master:
                 raise ValueError(f"recorded outputs of {name!r}: no such simulator")
             read_names[name] += [v for v in variables if v not in read_names[name]]
         self._read_index = {name: {v: i for i, v in enumerate(names)} for name, names in read_names.items()}
+        self._recorded_index = {name: [self._read_index[name][v] for v in variables]
+                                for name, variables in self.recorded.items()}
         self._read_refs = {name: self.simulators[name].real_references(names)
                            for name, names in read_names.items() if names}
         # every input of a simulator, written in one call: (refs, [(source, indices in its read,
@@ -164,7 +166,7 @@ class Master:
         """The current values of ``recorded[name]`` (in that order), from the same read as the exchange."""
         if not self._ready:
             self.setup()
-        return self._read(name)[[self._read_index[name][v] for v in self.recorded[name]]]
+        return self._read(name)[self._recorded_index[name]]
 
     def _exchange(self, target: str) -> None:
         if target not in self._writes:

@@ -380,7 +380,11 @@ class _Parser:
                     self.misspelled.add(_key(path, close[0]))
                 self.problem(f"{_key(path, key)}: unknown key{hint}")
 
-    def get(self, table: dict, key: str, path: str, required: bool = True):
+    def get(self, table: dict | None, key: str, path: str, required: bool = True):
+        """``table[key]``, or _MISSING (reported as missing when required). A table that is None
+        (itself missing or bad, and reported so) has no keys to report."""
+        if table is None:
+            return _MISSING
         value = table.get(key, _MISSING)
         full = _key(path, key)
         if value is _MISSING and required and full not in self.misspelled:
@@ -391,8 +395,6 @@ class _Parser:
              high: float | None = None, low_inclusive: bool = True, high_inclusive: bool = True,
              required: bool = True) -> float | None:
         """A finite real ``table[key]`` within the bounds; ints are accepted, booleans are not."""
-        if table is None:
-            return None
         value = self.get(table, key, path, required)
         if value is _MISSING:
             return None
@@ -420,8 +422,6 @@ class _Parser:
     def integer(self, table: dict | None, key: str, path: str, low: int | None = None,
                 required: bool = True) -> int | None:
         """A whole number ``table[key]`` >= low (an integral float such as 20.0 is accepted)."""
-        if table is None:
-            return None
         value = self.get(table, key, path, required)
         if value is _MISSING:
             return None
@@ -437,8 +437,6 @@ class _Parser:
         return n
 
     def string(self, table: dict | None, key: str, path: str, choices=None, required: bool = True) -> str | None:
-        if table is None:
-            return None
         value = self.get(table, key, path, required)
         if value is _MISSING:
             return None

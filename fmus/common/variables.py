@@ -61,6 +61,12 @@ def real(name, causality, unit, description, default=0.0, **kw) -> Variable:
     return Variable(name, causality, "Real", unit, description, default, **kw)
 
 
+def real_family(stem, n, causality, unit, description, default=0.0) -> list[Variable]:
+    """The Real variables ``stem[1]`` .. ``stem[n]`` (an indexed family: query points, strips, nodes),
+    all alike; their value references are contiguous in a table."""
+    return [real(f"{stem}[{i}]", causality, unit, description, default) for i in range(1, n + 1)]
+
+
 def integer(name, causality, description, default=0, **kw) -> Variable:
     """Shorthand for an Integer :class:`Variable`."""
     return Variable(name, causality, "Integer", "", description, default, **kw)

@@ -72,9 +72,10 @@ class Hull(TableSlave):
         real[self._fairlead_out] = np.hstack([out.fairlead_positions_m, out.fairlead_velocities_m_s]).ravel()
         real[self._motions] = np.concatenate([out.offsets, out.rates])
         real[self._wetted] = out.wetted_length_m
-        # the points are for the master's next evaluation of the waves: lay them for then (interface docs)
-        points = self.model.water_points_ahead(self.state, surface_z, surface_rate, self._last_step_s,
-                                               self._lead_steps)
+        # the points are for the master's next evaluation of the waves: lay them for then (interface docs);
+        # one step after the elevation input (lead 1) is the end of this step, as laid in ``out``
+        points = out.water_points_m if self._lead_steps == 1 else self.model.water_points_ahead(
+            self.state, surface_z, surface_rate, self._last_step_s, self._lead_steps)
         for k, s in enumerate(self._points):
             real[s] = points[:, k]
 

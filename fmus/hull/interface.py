@@ -36,7 +36,7 @@ import math
 
 from ..common import reference_case as ref
 from ..common.validation import InputError
-from ..common.variables import VariableTable, integer, real
+from ..common.variables import VariableTable, integer, real, real_family
 
 #: Morison strips of the default build: with the keel point, 40 water points.
 DEFAULT_STRIPS = 39
@@ -112,8 +112,7 @@ def hull_table(n_strips: int = DEFAULT_STRIPS) -> VariableTable:
     for stem, unit, text in WATER_FAMILIES:
         where = (f" water point i (only i = {n_points}, the top strip, is used)"
                  if stem.startswith("water_elevation") else ", at water point i")
-        for i in range(1, n_points + 1):
-            inputs.append(real(f"{stem}[{i}]", "input", unit, text + where, 0.0))
+        inputs += real_family(stem, n_points, "input", unit, text + where)
     outputs = []
     for j in range(1, N_LINES + 1):
         for axis in "xyz":
@@ -131,9 +130,8 @@ def hull_table(n_strips: int = DEFAULT_STRIPS) -> VariableTable:
     outputs.append(real("wetted_length", "output", "m", "wetted length along the axis, keel to the surface",
                         ref.HULL_DRAFT_M))
     for axis in "xyz":
-        for i in range(1, n_points + 1):
-            outputs.append(real(f"water_point_{axis}[{i}]", "output", "m", f"water point i, {axis}, earth frame (i = 1 "
-                                "the keel centre, then the strip centres upwards): where to evaluate the waves", 0.0))
+        outputs += real_family(f"water_point_{axis}", n_points, "output", "m", f"water point i, {axis}, earth frame "
+                               "(i = 1 the keel centre, then the strip centres upwards): where to evaluate the waves")
     return VariableTable(
         "Hull",
         "Spar hull: 6-DOF rigid body with hydrostatics and Morison loads on its instantaneous wetted length, "

@@ -11,7 +11,7 @@ from functools import lru_cache
 
 from ..common import reference_case as ref
 from ..common.validation import InputError, check_positive, check_range
-from ..common.variables import VariableTable, boolean, integer, real, string
+from ..common.variables import VariableTable, boolean, integer, real, real_family, string
 
 MODES = ("quasi_static", "dynamic")
 
@@ -98,9 +98,8 @@ def mooring_line_table(water_nodes: int = DEFAULT_WATER_NODES, node_outputs: int
     for stem, unit, what in (("water_vx", "m/s", "water velocity x"), ("water_vy", "m/s", "water velocity y"),
                              ("water_vz", "m/s", "water velocity z"), ("water_ax", "m/s2", "water acceleration x"),
                              ("water_ay", "m/s2", "water acceleration y"), ("water_az", "m/s2", "water acceleration z")):
-        for i in range(1, water_nodes + 1):
-            inputs.append(real(f"{stem}[{i}]", "input", unit, f"{what} (waves plus current, earth frame) at water "
-                               "node i (i = 1 at the fairlead), used when use_water_inputs", 0.0))
+        inputs += real_family(stem, water_nodes, "input", unit, f"{what} (waves plus current, earth frame) at water "
+                              "node i (i = 1 at the fairlead), used when use_water_inputs")
     outputs = [
         real("fairlead_fx", "output", "N", "force of the line on the fairlead, x, earth frame", 0.0),
         real("fairlead_fy", "output", "N", "force of the line on the fairlead, y, earth frame", 0.0),
@@ -114,13 +113,11 @@ def mooring_line_table(water_nodes: int = DEFAULT_WATER_NODES, node_outputs: int
         boolean("slack", "output", "true when the minimum tension is <= 0", False),
     ]
     for axis in "xyz":
-        for i in range(1, water_nodes + 1):
-            outputs.append(real(f"water_node_{axis}[{i}]", "output", "m", f"position {axis} of water node i (i = 1 at "
-                                "the fairlead): where to evaluate the water kinematics", 0.0))
+        outputs += real_family(f"water_node_{axis}", water_nodes, "output", "m", f"position {axis} of water node i "
+                               "(i = 1 at the fairlead): where to evaluate the water kinematics")
     for axis in "xyz":
-        for i in range(1, node_outputs + 1):
-            outputs.append(real(f"node_{axis}[{i}]", "output", "m", f"position {axis} of node i (i = 1 at the anchor), "
-                                "earth frame", 0.0))
+        outputs += real_family(f"node_{axis}", node_outputs, "output", "m", f"position {axis} of node i (i = 1 at the "
+                               "anchor), earth frame")
     return VariableTable(
         "MooringLine",
         "One mooring line between a pinned anchor and a moving fairlead: elastic catenary "

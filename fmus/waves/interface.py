@@ -7,7 +7,7 @@ from __future__ import annotations
 
 from ..common import reference_case as ref
 from ..common.validation import InputError, check_integer
-from ..common.variables import VariableTable, integer, real
+from ..common.variables import VariableTable, integer, real, real_family
 
 #: Query points of the default build, enough for one Waves.fmu to serve the whole coupled spar: the
 #: hull's 40 water points (39 strips and the keel) and 4 water nodes on each of the 4 lines;
@@ -56,18 +56,15 @@ def waves_table(n_points: int = DEFAULT_POINTS) -> VariableTable:
     for i in range(1, CURRENT_LEVELS + 1):
         params.append(real(f"current_level_z[{i}]", "parameter", "m",
                            "z of a current-profile level (levels in increasing or decreasing order)", -100.0 * (i - 1) + 0.0))
-    for i in range(1, CURRENT_LEVELS + 1):
-        params.append(real(f"current_level_speed[{i}]", "parameter", "m/s",
-                           "current speed at that level (linear between levels, constant beyond)", 0.0))
+    params += real_family("current_level_speed", CURRENT_LEVELS, "parameter", "m/s",
+                          "current speed at that level (linear between levels, constant beyond)")
     inputs = []
     for axis in "xyz":
-        for i in range(1, n_points + 1):
-            inputs.append(real(f"query_{axis}[{i}]", "input", "m", f"query point {axis}, earth frame", 0.0
-                               if axis != "z" else -1.0))
+        inputs += real_family(f"query_{axis}", n_points, "input", "m", f"query point {axis}, earth frame",
+                              -1.0 if axis == "z" else 0.0)
     outputs = [real("elevation_origin", "output", "m", "surface elevation above still water at x = y = 0", 0.0)]
     for stem, unit, text in OUTPUT_FAMILIES:
-        for i in range(1, n_points + 1):
-            outputs.append(real(f"{stem}[{i}]", "output", unit, text, 0.0))
+        outputs += real_family(stem, n_points, "output", unit, text)
     return VariableTable(
         "Waves",
         "Long-crested JONSWAP sea: linear (Airy) kinematics with Wheeler stretching plus current, "
