@@ -120,3 +120,35 @@ def test_convergence_in_line_step_and_element_count():
     assert wave_frequency_std(40) == pytest.approx(base, rel=0.02)
     assert wave_frequency_std(40, line_dt_s=0.0125) == pytest.approx(base, rel=0.02)
     assert wave_frequency_std(10) == pytest.approx(base, rel=0.1)  # 200 m elements: coarse
+
+
+def test_water_at_the_top_nodes_is_interpolated_linearly_along_the_elements():
+    # DynamicLine updates the Gauss-point water of the top elements in place; the reference is
+    # RodLine.water_at_gauss with the whole node arrays (the own 1.3 m/s current below the top
+    # nodes, the given values at them): (1 - xi) v_e + xi v_{e+1} along every element
+    from moorcosim.fmus.common.validation import InputError
+    from moorcosim.fmus.mooring_line.dynamic_line import DynamicLine
+    from moorcosim.fmus.waves.current import CurrentProfile
+
+    lt = reference_line_type()
+    line = RodLine(lt, 20, ANCHOR, RHO, G, Seabed(-ref.WATER_DEPTH_M, ref.SEABED_STIFFNESS_N_M2, 0.0),
+                   current=CurrentProfile.uniform(1.3, 0.0))
+    dynamic = DynamicLine(line, FAIRLEAD, 0.025, water_nodes=4)
+    rng = np.random.default_rng(7)
+    for _ in range(3):  # in place: each call must overwrite what the previous one wrote
+        u, a = rng.normal(size=(4, 3)), rng.normal(size=(4, 3))
+        got_u, got_a = (w.copy() for w in dynamic._water_from_top_nodes(u, a))
+        node_u = line.current_at_nodes(dynamic.integrator.x)
+        node_a = np.zeros_like(node_u)
+        node_u[::-1][:4], node_a[::-1][:4] = u, a
+        want_u, want_a = line.water_at_gauss(dynamic.integrator.x, node_u, node_a)
+        np.testing.assert_allclose(got_u, want_u, rtol=0, atol=1e-15)
+        np.testing.assert_allclose(got_a, want_a, rtol=0, atol=1e-15)
+    assert np.allclose(got_u[:15], [1.3, 0.0, 0.0])  # elements below the top nodes: the current only
+    # the same through advance, with a transposed view as the FMU passes, and the bad entry named
+    dynamic.advance(0.1, FAIRLEAD, np.zeros(3), np.ascontiguousarray(u.T).T, a)
+    u[2, 1] = np.nan
+    with pytest.raises(InputError, match=r"water_velocity\[2, ?1\]|water_velocity\[2\]\[1\]"):
+        dynamic.advance(0.1, FAIRLEAD, np.zeros(3), u, a)
+    with pytest.raises(InputError, match=r"water_acceleration.*\(4, 3\)"):
+        dynamic.advance(0.1, FAIRLEAD, np.zeros(3), None, np.zeros((3, 3)))

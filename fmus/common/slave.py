@@ -35,6 +35,7 @@ found in such an evaluation is logged at once and reported by the next ``fmi2DoS
 """
 from __future__ import annotations
 
+import math
 from typing import Any, ClassVar
 from xml.etree.ElementTree import Element, SubElement
 
@@ -47,6 +48,8 @@ from .units import BASE_UNIT_EXPONENTS
 from .variables import VariableTable
 
 _PYTHONFMU_TYPES = {"Real": Real, "Integer": Integer, "Boolean": Boolean, "String": String}
+_SHORT = 16                # get/set of at most this many values: a plain loop
+_INDEX_CACHE_SIZE = 64     # value-reference lists remembered as index arrays
 
 
 class TableSlave(Fmi2Slave):
@@ -73,6 +76,7 @@ class TableSlave(Fmi2Slave):
         self._start_vrs = np.array([i for i, v in enumerate(table) if v.causality in ("parameter", "input")
                                     and v.type == "Real"], dtype=int)
         self._initial_key = self._failed_key = None
+        self._index_cache: dict = {}
         for vr, var in enumerate(table):
             if var.type == "Real":
                 self.real[vr] = var.default
@@ -148,29 +152,49 @@ class TableSlave(Fmi2Slave):
         if self.fault is not None:
             self._log_fault(self.fault)
             return False
-        if not self._guard(self.advance, current_time, step_size):
+        try:
+            self.advance(current_time, step_size)
+            self.time_s = current_time + step_size
+            if self.feedthrough:  # evaluated when read, with the inputs the master sets for the new time
+                self._inputs_changed = True
+                return True
+            self._evaluate_outputs()
+        except Exception as error:  # noqa: BLE001 - nothing may reach pythonfmu (fmi2Fatal)
+            self._fail(error)
             return False
-        self.time_s = current_time + step_size
-        if self.feedthrough:  # evaluated when read, with the inputs the master sets for the new time
-            self._inputs_changed = True
-            return True
-        return self._guard(self._evaluate_outputs)
+        return True
 
     def get_real(self, vrs):
         if not self.initialized and self.fault is None:
             self._initial_outputs()
         elif self.feedthrough and self._inputs_changed and self.fault is None:
             self._guard(self._evaluate_outputs)
-        return self.real[vrs].tolist()
+        if len(vrs) <= _SHORT:
+            real = self.real
+            return [real[vr] for vr in vrs]
+        return self.real[self._index(vrs)].tolist()
 
     def set_real(self, vrs, values):
-        real = self.real
-        if len(vrs) <= 16:  # a plain loop beats numpy's list-to-array conversion for a few values
+        if len(vrs) <= _SHORT:  # a plain loop beats numpy's list-to-array conversion for a few values
+            real = self.real
             for vr, value in zip(vrs, values):
                 real[vr] = value
         else:
-            real[vrs] = values
+            self.real[self._index(vrs)] = values
         self._inputs_changed = True
+
+    def _index(self, vrs) -> np.ndarray:
+        """``vrs`` (a list of value references, as pythonfmu passes them) as an index array. A master
+        exchanges the same lists every step: converting hundreds of Python ints costs 20 us a call, a
+        cached array checked by one list comparison 1 us."""
+        key = (len(vrs), vrs[0])
+        hit = self._index_cache.get(key)
+        if hit is not None and hit[0] == vrs:
+            return hit[1]
+        index = np.array(vrs, dtype=np.intp)
+        if len(self._index_cache) < _INDEX_CACHE_SIZE:
+            self._index_cache[key] = (list(vrs), index)
+        return index
 
     def get_integer(self, vrs):
         return [int(self.other[vr]) for vr in vrs]
@@ -209,9 +233,11 @@ class TableSlave(Fmi2Slave):
     def _evaluate_outputs(self):
         self.update_outputs(self.time_s)
         outputs = self.real[self._real_output_vrs]  # a copy (fancy indexing)
-        if not np.isfinite(outputs).all():
-            bad = self.table.variables[int(self._real_output_vrs[np.argmin(np.isfinite(outputs))])].name
-            raise FloatingPointError(f"non-finite output {bad}")
+        if not math.isfinite(np.add.reduce(outputs)):  # one sum; name the culprit only when there is one
+            finite = np.isfinite(outputs)
+            if not finite.all():
+                bad = self.table.variables[int(self._real_output_vrs[np.argmin(finite)])].name
+                raise FloatingPointError(f"non-finite output {bad}")
         self._last_outputs = outputs
         self._inputs_changed = False
 
@@ -221,11 +247,15 @@ class TableSlave(Fmi2Slave):
             function(*args)
             return True
         except Exception as error:  # noqa: BLE001 - nothing may reach pythonfmu (fmi2Fatal)
-            self.fault = f"{type(error).__name__}: {error}"
-            if hasattr(self, "_last_outputs"):
-                self.real[self._real_output_vrs] = self._last_outputs
-            self._log_fault(self.fault)
+            self._fail(error)
             return False
+
+    def _fail(self, error: Exception) -> None:
+        """Record the fault, restore the last finite outputs and log it (module docstring, Errors)."""
+        self.fault = f"{type(error).__name__}: {error}"
+        if hasattr(self, "_last_outputs"):
+            self.real[self._real_output_vrs] = self._last_outputs
+        self._log_fault(self.fault)
 
     def _log_fault(self, cause: str):
         self.log(f"{self.table.fmu_name} '{self.instance_name}' at t = {self.time_s:.6g} s: {cause}",

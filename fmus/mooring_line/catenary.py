@@ -469,19 +469,39 @@ def solve_catenary(anchor_m, fairlead_m, length_m, ea_N, wet_weight_N_m, seabed_
         the seabed, a fairlead not above the seabed, or an anchor-fairlead distance beyond
         (1 + MAX_MEAN_STRAIN) L.
     """
-    check_positive("length_m", length_m, unit="m")
-    check_positive("ea_N", ea_N, unit="N")
-    check_positive("wet_weight_N_m", wet_weight_N_m, unit="N/m")
-    check_finite("seabed_z_m", seabed_z_m, unit="m")
-    check_range("friction_coefficient", friction_coefficient, 0.0, None)
-    anchor = _as_point("anchor_m", anchor_m)
-    fairlead = _as_point("fairlead_m", fairlead_m)
-    length, ea, w, cb = float(length_m), float(ea_N), float(wet_weight_N_m), float(friction_coefficient)
-    seabed = float(seabed_z_m)
-    if abs(anchor[2] - seabed) > ANCHOR_ON_SEABED_TOL_M:
-        raise InputError("anchor_z", float(anchor[2]),
-                         f"must equal seabed_z = {seabed:.6g} m to within {ANCHOR_ON_SEABED_TOL_M:g} m "
-                         "(the anchor is pinned on the seabed)", "m")
+    line = CatenaryLine(anchor_m, length_m, ea_N, wet_weight_N_m, seabed_z_m, friction_coefficient)
+    return line.solve(fairlead_m, guess)
+
+
+class CatenaryLine:
+    """The constants of :func:`solve_catenary` (anchor, L, EA, w, seabed, C_B), validated once, for
+    solving the same line for many fairlead positions (the quasi-static line, every time step):
+    ``solve(fairlead_m, guess)`` then checks only the fairlead. Arguments as :func:`solve_catenary`'s."""
+
+    def __init__(self, anchor_m, length_m, ea_N, wet_weight_N_m, seabed_z_m, friction_coefficient=0.0):
+        check_positive("length_m", length_m, unit="m")
+        check_positive("ea_N", ea_N, unit="N")
+        check_positive("wet_weight_N_m", wet_weight_N_m, unit="N/m")
+        check_finite("seabed_z_m", seabed_z_m, unit="m")
+        check_range("friction_coefficient", friction_coefficient, 0.0, None)
+        anchor = _frozen(_as_point("anchor_m", anchor_m))
+        seabed = float(seabed_z_m)
+        if abs(anchor[2] - seabed) > ANCHOR_ON_SEABED_TOL_M:
+            raise InputError("anchor_z", float(anchor[2]),
+                             f"must equal seabed_z = {seabed:.6g} m to within {ANCHOR_ON_SEABED_TOL_M:g} m "
+                             "(the anchor is pinned on the seabed)", "m")
+        self.anchor_m, self.seabed_z_m = anchor, seabed
+        self.length_m, self.ea_N = float(length_m), float(ea_N)
+        self.wet_weight_N_m, self.friction_coefficient = float(wet_weight_N_m), float(friction_coefficient)
+
+    def solve(self, fairlead_m, guess=None) -> CatenarySolution:
+        """The :class:`CatenarySolution` for the fairlead at ``fairlead_m`` (3,), m (see :func:`solve_catenary`)."""
+        return _solve(self.anchor_m, _as_point("fairlead_m", fairlead_m), self.length_m, self.ea_N,
+                      self.wet_weight_N_m, self.seabed_z_m, self.friction_coefficient, guess)
+
+
+def _solve(anchor, fairlead, length, ea, w, seabed, cb, guess) -> CatenarySolution:
+    """:func:`solve_catenary` for validated constants and a finite fairlead (3,) array."""
     z_t = float(fairlead[2]) - seabed
     if not z_t > 0.0:
         raise InputError("fairlead_z", float(fairlead[2]),
@@ -529,15 +549,15 @@ def solve_catenary(anchor_m, fairlead_m, length_m, ea_N, wet_weight_N_m, seabed_
 
 
 def _make(anchor, e_h, x_t, z_t, h, v, lb, h_anchor, stiffness, regime, touchdown_x, length, ea, w, cb):
+    """The :class:`CatenarySolution` (its arrays read-only) of a solved line."""
     v_anchor = max(v - w * length, 0.0)
-    fairlead_force = -h * e_h - v * _E_Z
-    anchor_force = h_anchor * e_h + v_anchor * _E_Z
-    seabed_force = w * lb * _E_Z - (h - h_anchor) * e_h
-    touchdown = _frozen(anchor + touchdown_x * e_h) if lb > 0.0 else None
+    ex, ey = float(e_h[0]), float(e_h[1])
+    touchdown = _frozen((anchor[0] + touchdown_x * ex, anchor[1] + touchdown_x * ey, anchor[2])) if lb > 0.0 else None
+    friction = h - h_anchor
     return CatenarySolution(
-        fairlead_force_N=_frozen(fairlead_force),
-        anchor_force_N=_frozen(anchor_force),
-        seabed_force_N=_frozen(seabed_force),
+        fairlead_force_N=_frozen((-h * ex, -h * ey, -v)),
+        anchor_force_N=_frozen((h_anchor * ex, h_anchor * ey, v_anchor)),
+        seabed_force_N=_frozen((-friction * ex, -friction * ey, w * lb)),
         horizontal_tension_N=float(h),
         vertical_force_N=float(v),
         fairlead_tension_N=float(math.hypot(h, v)),
@@ -548,7 +568,7 @@ def _make(anchor, e_h, x_t, z_t, h, v, lb, h_anchor, stiffness, regime, touchdow
         regime=regime,
         horizontal_span_m=float(x_t),
         vertical_span_m=float(z_t),
-        _anchor_m=_frozen(anchor),
+        _anchor_m=anchor if not anchor.flags.writeable else _frozen(anchor),
         _e_h=_frozen(e_h),
         _length_m=length,
         _ea_N=ea,

@@ -16,11 +16,42 @@ from dataclasses import dataclass
 import math
 
 import numpy as np
+from numba import njit
 
 from moorcosim.fmus.common.validation import InputError, check_finite, check_integer
 
+from .rod_element import GAUSS_XI
 from .rod_line import RodLine
 from .time_integration import TrapezoidalIntegrator
+
+
+@njit(cache=True)
+def _top_water_to_gauss(given_u, given_a, own_u, xi, out_u, out_a):
+    """Water at the Gauss points of the elements that touch the top ``k`` nodes, in place.
+
+    given_u, given_a (k, 3): water velocity (m/s) and acceleration (m/s2) at the top k nodes,
+    fairlead first; own_u (N+1, 3): the line's own current at every node, anchor first (its
+    acceleration is 0); xi (4,): the Gauss points' local coordinates in [0, 1]. Writes
+    (1 - xi) v_e + xi v_{e+1} (linear along element e, as :meth:`.rod_line.RodLine.water_at_gauss`
+    with node values) into out_u, out_a (N, 4, 3) for the top k elements; the others keep what
+    they hold. Returns False if a given value is not finite (nothing is then written).
+    """
+    k = given_u.shape[0]
+    for i in range(k):
+        for c in range(3):
+            if not (np.isfinite(given_u[i, c]) and np.isfinite(given_a[i, c])):
+                return False
+    n_el = out_u.shape[0]
+    for e in range(max(0, n_el - k), n_el):
+        lower, upper = n_el - e, n_el - e - 1  # the element's two nodes, counted from the fairlead
+        for c in range(3):
+            u0 = given_u[lower, c] if lower < k else own_u[e, c]
+            a0 = given_a[lower, c] if lower < k else 0.0
+            u1, a1 = given_u[upper, c], given_a[upper, c]
+            for g in range(xi.shape[0]):
+                out_u[e, g, c] = (1.0 - xi[g]) * u0 + xi[g] * u1
+                out_a[e, g, c] = (1.0 - xi[g]) * a0 + xi[g] * a1
+    return True
 
 
 @dataclass(frozen=True)
@@ -80,6 +111,7 @@ class DynamicLine:
         self._own_water_constant = current is None or np.ptp(np.asarray(current.speed_m_s)) == 0.0
         self._own_water = None
         self._own_nodes = None
+        self._top_water = None  # (velocity, acceleration) at the Gauss points, updated in place
 
     @property
     def time_s(self) -> float:
@@ -105,31 +137,52 @@ class DynamicLine:
             raise InputError("fairlead_z", fairlead[2], f"must be above the seabed z = {self.line.seabed.z_m:.6g} m",
                              "m")
         x = self.integrator.x
-        water = None
-        if water_velocity_m_s is not None or water_acceleration_m_s2 is not None:
-            if self._own_water_constant:  # the own current at the nodes does not change with the shape
-                if self._own_nodes is None:
-                    self._own_nodes = self.line.current_at_nodes(x)
-                node_u = self._own_nodes.copy()
-            else:
-                node_u = self.line.current_at_nodes(x)
+        given = water_velocity_m_s is not None or water_acceleration_m_s2 is not None
+        if given and self._own_water_constant:
+            water = self._water_from_top_nodes(water_velocity_m_s, water_acceleration_m_s2)
+        elif given:  # a sheared current: the own current at the nodes moves with the shape
+            node_u = self.line.current_at_nodes(x)
             node_a = np.zeros_like(node_u)
             k = self.water_nodes
-            for name, given, target in (("water_velocity", water_velocity_m_s, node_u),
-                                        ("water_acceleration", water_acceleration_m_s2, node_a)):
-                if given is not None:
-                    values = np.asarray(given, dtype=float)
-                    if values.shape != (k, 3):
-                        raise InputError(name, values.shape, f"must have shape ({k}, 3)")
-                    if not math.isfinite(values.sum()):  # one reduction; name the bad entry only then
-                        check_finite(name, values)
-                    target[::-1][:k] = values  # fairlead first
+            for name, values, target in (("water_velocity", water_velocity_m_s, node_u),
+                                         ("water_acceleration", water_acceleration_m_s2, node_a)):
+                if values is not None:
+                    target[::-1][:k] = self._checked_water(name, values)  # fairlead first
             water = self.line.water_at_gauss(x, node_u, node_a)
         else:
             if self._own_water is None or not self._own_water_constant:
                 self._own_water = self.line.water_at_gauss(x)
             water = self._own_water
         self.integrator.advance(step_s, fairlead, velocity, water)  # restores its state if it fails
+
+    def _checked_water(self, name: str, values) -> np.ndarray:
+        """``values`` as a finite (water_nodes, 3) array, else InputError naming the entry."""
+        values = np.asarray(values, dtype=float)
+        k = self.water_nodes
+        if values.shape != (k, 3):
+            raise InputError(name, values.shape, f"must have shape ({k}, 3)")
+        check_finite(name, values)
+        return values
+
+    def _water_from_top_nodes(self, velocity_m_s, acceleration_m_s2):
+        """(velocity, acceleration) at the Gauss points for water given at the top nodes and the
+        line's own current (uniform over depth, or none) elsewhere: only the top elements change
+        from step to step, updated in place by :func:`_top_water_to_gauss`."""
+        k = self.water_nodes
+        if self._top_water is None:
+            self._own_nodes = self.line.current_at_nodes(self.integrator.x)
+            self._top_water = self.line.water_at_gauss(self.integrator.x, self._own_nodes,
+                                                       np.zeros_like(self._own_nodes))
+        velocity = self._own_nodes[::-1][:k] if velocity_m_s is None else velocity_m_s
+        acceleration = np.zeros((k, 3)) if acceleration_m_s2 is None else acceleration_m_s2
+        if not all(isinstance(v, np.ndarray) and v.dtype == np.float64 and v.shape == (k, 3)
+                   for v in (velocity, acceleration)):  # lists, integers or a wrong shape: check and convert
+            velocity = self._checked_water("water_velocity", velocity)
+            acceleration = self._checked_water("water_acceleration", acceleration)
+        if not _top_water_to_gauss(velocity, acceleration, self._own_nodes, GAUSS_XI, *self._top_water):
+            self._checked_water("water_velocity", velocity)  # names the entry that is not finite
+            self._checked_water("water_acceleration", acceleration)
+        return self._top_water
 
     def outputs(self) -> LineOutputs:
         """Forces, minimum tension and node positions now."""

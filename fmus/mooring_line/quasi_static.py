@@ -11,7 +11,7 @@ import numpy as np
 
 from moorcosim.fmus.common.validation import InputError, check_finite, check_range
 
-from .catenary import CatenarySolution, solve_catenary
+from .catenary import CatenaryLine, CatenarySolution
 from .line_type import LineType
 
 
@@ -37,12 +37,11 @@ class QuasiStaticLine:
         if abs(self.anchor_m[2] - self.seabed_z_m) > 1e-6:
             raise InputError("anchor_z", self.anchor_m[2], f"must equal the seabed z = {self.seabed_z_m:.6g} m "
                              "(the anchor is pinned on the seabed)", "m")
+        self._catenary = CatenaryLine(self.anchor_m, line_type.length_m, line_type.ea_N, self.wet_weight_N_m,
+                                      self.seabed_z_m, self.friction_coefficient)
 
     def solve(self, fairlead_m) -> CatenarySolution:
         """The catenary for the fairlead at ``fairlead_m`` (3,), m, earth frame (Newton warm-started
         from the previous solution)."""
-        lt = self.line_type
-        self.last = solve_catenary(self.anchor_m, np.asarray(fairlead_m, dtype=float), lt.length_m, lt.ea_N,
-                                   self.wet_weight_N_m, self.seabed_z_m, self.friction_coefficient,
-                                   guess=self.last)
+        self.last = self._catenary.solve(fairlead_m, guess=self.last)
         return self.last

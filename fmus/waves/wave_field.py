@@ -39,6 +39,7 @@ i.e. waves and current are superimposed.
 """
 from __future__ import annotations
 
+import math
 from typing import NamedTuple
 
 import numpy as np
@@ -51,51 +52,66 @@ from .current import CurrentProfile
 from .dispersion import wavenumber
 from .vector_math import sincos
 
-__all__ = ["WaveField", "WaveKinematics"]
+__all__ = ["BLOCK_ROWS", "WaveField", "WaveKinematics"]
 
 
-@njit(cache=True)
-def _kinematics_kernel(along, z, k, time_phase, amplitude, omega, w_vel, w_acc, w_pressure, exp_2kh, h, r, r_rate,
-                       cos_b, sin_b, current_z, current_speed, cos_c, sin_c):
-    """The sums of the module docstring at n points (compiled).
+#: rows of the (9, n) block that :meth:`WaveField.evaluate_into` fills, in this order
+BLOCK_ROWS = ("elevation_m", "velocity_x_m_s", "velocity_y_m_s", "velocity_z_m_s", "acceleration_x_m_s2",
+              "acceleration_y_m_s2", "acceleration_z_m_s2", "dynamic_pressure_Pa", "elevation_rate_m_s")
+# rows of the per-component table the kernel takes
+_K, _PHASE, _AMPLITUDE, _OMEGA, _W_VEL, _W_ACC, _W_PRESSURE, _EXP_2KH = range(8)
 
-    along (n,): x cos b + y sin b, m; z (n,), m (>= -h); per component (m,): wavenumber k, the
-    time part of the phase (phi - omega t) mod 2 pi, amplitude, angular frequency, the velocity,
-    acceleration and pressure weights with their depth denominators folded in, e^{-2kh}; ramp value
-    r and its rate dr/dt (1/s); wave heading (cos b, sin b); the current profile's levels (L,) (increasing; L = 0: no current), speeds and heading
-    (cos, sin). Returns eta (n,), d eta/dt (n,) (r sum a omega sin(theta) + dr/dt sum a cos(theta)),
-    velocity (n, 3) (waves and current), acceleration (n, 3), p_d (n,) and wet (n,) bool; dry points
-    get zeros except eta and d eta/dt.
+
+@njit(cache=True, fastmath={"contract"})
+def _kinematics_kernel(points, t, table, h, r, r_rate, headings, current_z, current_speed, out, wet):
+    """The sums of the module docstring at n points (compiled), into ``out`` and ``wet``.
+
+    points (3, n): x, y, z in m (z >= -h); t: time, s; table (8, m), per component: wavenumber k,
+    phase phi, amplitude, angular frequency, the velocity, acceleration and pressure weights with
+    their depth denominators folded in, e^{-2kh}; ramp value r and its rate dr/dt (1/s); headings
+    (4,): cos and sin of the wave heading, then of the current's; the current profile's levels
+    (L,) (increasing; L = 0: no current) and speeds. Writes the rows of :data:`BLOCK_ROWS` into
+    out (9, n): eta, velocity (waves and current), acceleration, p_d and d eta/dt (r sum a omega
+    sin(theta) + dr/dt sum a cos(theta)), and wet (n,) bool; dry points get zeros except eta and
+    d eta/dt.
 
     Per point, loops over the components: (1) cos and sin of the phase (vectorised,
-    :func:`.vector_math.sincos`), then eta, which sets the Wheeler coordinate z'; (2) the depth
-    factors 2 e^{-kh} cosh(k(z'+h)) = e^{kz'} + e^{-2kh} / e^{kz'} and the same with a minus for
-    sinh (the second term is <= the first; taken as 0 once e^{kz'} < 1e-150); where 2k(z'+h) < 1/2
-    (a point near the seabed in shallow water) the sinh factor is e^{kz'} (-expm1(-2k(z'+h)))
-    instead, which keeps its digits; (3) the weighted sums.
+    :func:`.vector_math.sincos`), the time part (phi - omega t) reduced mod 2 pi once per call,
+    then eta, which sets the Wheeler coordinate z'; (2) the depth factors
+    2 e^{-kh} cosh(k(z'+h)) = e^{kz'} + e^{-2kh} / e^{kz'} and the same with a minus for sinh (the
+    second term is <= the first; taken as 0 once e^{kz'} < 1e-150); where 2k(z'+h) < 1/2 (a point
+    near the seabed in shallow water) the sinh factor is e^{kz'} (-expm1(-2k(z'+h))) instead,
+    which keeps its digits; (3) the weighted sums.
     """
-    n, m = along.shape[0], k.shape[0]
-    eta, eta_rate, p_d = np.zeros(n), np.zeros(n), np.zeros(n)
-    velocity, acceleration = np.zeros((n, 3)), np.zeros((n, 3))
-    wet = np.zeros(n, dtype=np.bool_)
+    n, m = points.shape[1], table.shape[1]
+    k, amplitude, omega = table[_K], table[_AMPLITUDE], table[_OMEGA]
+    w_vel, w_acc, w_pressure, exp_2kh = table[_W_VEL], table[_W_ACC], table[_W_PRESSURE], table[_EXP_2KH]
+    cos_b, sin_b, cos_c, sin_c = headings[0], headings[1], headings[2], headings[3]
+    time_phase = np.empty(m)
+    for j in range(m):
+        time_phase[j] = (table[_PHASE, j] - omega[j] * t) % (2.0 * np.pi)
     cos_t, sin_t = np.empty(m), np.empty(m)
     cosh_t, sinh_t = np.empty(m), np.empty(m)
     k_min = k.min() if m else 0.0
     for i in range(n):
-        a = along[i]
+        a = points[0, i] * cos_b + points[1, i] * sin_b
+        z = max(points[2, i], -h)
         for j in range(m):
             sin_t[j], cos_t[j] = sincos(k[j] * a + time_phase[j])
         e = e_rate = 0.0
         for j in range(m):
             e += amplitude[j] * cos_t[j]
             e_rate += amplitude[j] * omega[j] * sin_t[j]
-        eta_rate[i] = r * e_rate + r_rate * e
+        out[8, i] = r * e_rate + r_rate * e
         e *= r
-        eta[i] = e
-        if not (z[i] <= e and e > -h):
+        out[0, i] = e
+        if not (z <= e and e > -h):
+            wet[i] = False
+            for row in range(1, 8):
+                out[row, i] = 0.0
             continue
         wet[i] = True
-        zs = min(0.0, max(-h, (z[i] - e) * h / (h + e)))  # Wheeler-stretched z' in [-h, 0]
+        zs = min(0.0, max(-h, (z - e) * h / (h + e)))  # Wheeler-stretched z' in [-h, 0]
         for j in range(m):
             e1 = np.exp(k[j] * zs)                           # e^{k z'}
             e2 = exp_2kh[j] / e1 if e1 > 1e-150 else 0.0     # e^{-k(z' + 2h)} <= e^{k z'}
@@ -114,15 +130,14 @@ def _kinematics_kernel(along, z, k, time_phase, amplitude, omega, w_vel, w_acc, 
             ah += w_acc[j] * ch * s
             uz += w_vel[j] * sh * s
             az -= w_acc[j] * sh * c
-        current = np.interp(z[i], current_z, current_speed) if current_z.shape[0] else 0.0
-        velocity[i, 0] = r * uh * cos_b + current * cos_c
-        velocity[i, 1] = r * uh * sin_b + current * sin_c
-        velocity[i, 2] = r * uz
-        acceleration[i, 0] = r * ah * cos_b
-        acceleration[i, 1] = r * ah * sin_b
-        acceleration[i, 2] = r * az
-        p_d[i] = r * pd
-    return eta, eta_rate, velocity, acceleration, p_d, wet
+        current = np.interp(z, current_z, current_speed) if current_z.shape[0] else 0.0
+        out[1, i] = r * uh * cos_b + current * cos_c
+        out[2, i] = r * uh * sin_b + current * sin_c
+        out[3, i] = r * uz
+        out[4, i] = r * ah * cos_b
+        out[5, i] = r * ah * sin_b
+        out[6, i] = r * az
+        out[7, i] = r * pd
 
 
 SEABED_TOLERANCE_M = 1e-9      # points this far below the seabed are treated as on it (rounding)
@@ -230,13 +245,13 @@ class WaveField:
             self._current = (np.asarray(current.z_m, dtype=float), np.asarray(current.speed_m_s, dtype=float),
                              float(np.cos(current.heading_rad)), float(np.sin(current.heading_rad)))
         exp_2kh = np.exp(-2.0 * k * h)
-        self._exp_2kh = exp_2kh
         one_minus = -np.expm1(-2.0 * k * h)                    # 1 - e^{-2kh} = 2 e^{-kh} sinh(kh)
         one_plus = 1.0 + exp_2kh                               # 1 + e^{-2kh} = 2 e^{-kh} cosh(kh)
-        # Component weights with the depth-factor denominators folded in, each (m,):
-        self._w_vel = a * omega / one_minus                    # velocity
-        self._w_acc = a * omega**2 / one_minus                 # acceleration
-        self._w_pressure = self.rho_kg_m3 * self.g_m_s2 * a / one_plus
+        # the kernel's table (8, m): k, phi, a, omega, then the velocity, acceleration and pressure
+        # weights with the depth-factor denominators folded in, and e^{-2kh}
+        self._table = np.array([k, self._phase, a, omega, a * omega / one_minus, a * omega**2 / one_minus,
+                                self.rho_kg_m3 * self.g_m_s2 * a / one_plus, exp_2kh])
+        self._headings = np.array([self._cos_b, self._sin_b, self._current[2], self._current[3]])
 
     # ------------------------------------------------------------------ time and phase
     def _time(self, t_s) -> float:
@@ -310,24 +325,35 @@ class WaveField:
         Equations, stretching and dry-point rule: module docstring.  Raises InputError for NaN
         coordinates and for points below the seabed (z < -h - 1e-9 m).
         """
-        t = self._time(t_s)
         points = np.asarray(points_m, dtype=float)
         if points.ndim != 2 or points.shape[1] != 3:
             raise InputError("points_m", points.shape, "must have shape (n, 3)")
-        check_finite("points_m", points, "m")
-        h = self.depth_m
-        x, y, z = points[:, 0], points[:, 1], points[:, 2]
-        below = z < -h - SEABED_TOLERANCE_M
-        if np.any(below):
-            i = int(np.argmax(below))
-            raise InputError(f"points_m[{i},2]", float(z[i]), f"must be >= {-h:.6g} m (the seabed)", "m",
-                             index=(i, 2))
-        z = np.maximum(z, -h)
+        out, wet = np.empty((9, points.shape[0])), np.empty(points.shape[0], dtype=np.bool_)
+        self.evaluate_into(t_s, points.T, out, wet)
+        return WaveKinematics(out[0], out[8], out[1:4].T.copy(), out[4:7].T.copy(), out[7], wet)
 
-        r = self._ramp_value(t)
-        time_phase = np.mod(self._phase - self._omega * t, 2.0 * np.pi)   # (m,), reduced once
-        eta, eta_rate, velocity, acceleration, p_dyn, wet = _kinematics_kernel(
-            x * self._cos_b + y * self._sin_b, z, self._k, time_phase, self._amplitude, self._omega, self._w_vel,
-            self._w_acc, self._w_pressure, self._exp_2kh, h, r, self._ramp_rate(t), self._cos_b, self._sin_b,
-            *self._current)
-        return WaveKinematics(eta, eta_rate, velocity, acceleration, p_dyn, wet)
+    def evaluate_into(self, t_s, points_m, out, wet=None) -> None:
+        """:meth:`kinematics` into preallocated arrays, for a caller that evaluates every time step.
+
+        points_m (3, n): rows x, y, z, m (any strides, e.g. a view of a longer buffer); out (9, n),
+        float: filled with the rows of :data:`BLOCK_ROWS` (eta, velocity x, y, z, acceleration x, y,
+        z, dynamic pressure, d eta/dt; SI units); wet (n,) bool, or None. Raises as :meth:`kinematics`.
+        """
+        t = self._time(t_s)
+        points = points_m
+        if not (isinstance(points, np.ndarray) and points.dtype == np.float64):
+            points = np.asarray(points, dtype=float)
+        n = points.shape[1] if points.ndim == 2 else -1
+        if points.shape != (3, n) or out.shape != (9, n):
+            raise InputError("points_m", points.shape, f"must have shape (3, n) with out of shape (9, n), not "
+                             f"{out.shape}")
+        h = self.depth_m
+        if n and not (math.isfinite(np.add.reduce(points, axis=None))
+                      and points[2].min() >= -h - SEABED_TOLERANCE_M):  # two reductions; name the culprit only then
+            check_finite("points_m", points.T, "m")
+            i = int(np.argmax(points[2] < -h - SEABED_TOLERANCE_M))
+            raise InputError(f"points_m[{i},2]", float(points[2, i]), f"must be >= {-h:.6g} m (the seabed)", "m",
+                             index=(i, 2))
+        _kinematics_kernel(points, t, self._table, h, self._ramp_value(t), self._ramp_rate(t), self._headings,
+                           self._current[0], self._current[1], out,
+                           np.empty(n, dtype=np.bool_) if wet is None else wet)

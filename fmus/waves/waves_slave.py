@@ -4,11 +4,10 @@ No ``from __future__`` import here: pythonfmu prepends a line to this file when 
 the build-time arguments, and a future import must be the first statement.
 """
 
-import numpy as np
-
 from moorcosim.fmus.common.slave import TableSlave
 from moorcosim.fmus.common.validation import InputError, check_integer
 from moorcosim.fmus.waves.interface import DEFAULT_POINTS, OUTPUT_FAMILIES, build_wave_field, fmu_error, waves_table
+from moorcosim.fmus.waves.wave_field import BLOCK_ROWS
 
 
 class Waves(TableSlave):
@@ -19,31 +18,30 @@ class Waves(TableSlave):
     def __init__(self, n_points: int = DEFAULT_POINTS, **kwargs):
         super().__init__(waves_table(n_points), **kwargs)
         self.n_points = n_points
-        self._query = [self.family(f"query_{axis}") for axis in "xyz"]
-        self._out = {stem: self.family(stem) for stem, _, _ in OUTPUT_FAMILIES}
+        # the query families (x, y, z) and the output families (in BLOCK_ROWS order) are each one
+        # contiguous block of the value array: viewed as (3, n) and (9, n) arrays
+        self._query = slice(self.family("query_x").start, self.family("query_z").stop)
+        stems = [stem for stem, _, _ in OUTPUT_FAMILIES]
+        self._out = slice(self.family(stems[0]).start, self.family(stems[-1]).stop)
+        same_rows = len(stems) == len(BLOCK_ROWS) and all(row.startswith(stem + "_") for stem, row in zip(stems, BLOCK_ROWS))
+        if (not same_rows or self._query.stop - self._query.start != 3 * n_points
+                or self._out.stop - self._out.start != len(BLOCK_ROWS) * n_points):
+            raise ValueError("Waves: the query and output families must be contiguous blocks")
         self._origin = self.table.index("elevation_origin")
         self.field = None
 
     def setup(self, parameters):
         self.field = build_wave_field(parameters)
         self.active = check_integer("active_points", parameters["active_points"], 0, self.n_points)
-        self._query = [slice(s.start, s.start + self.active) for s in self._query]
-        self._out = {stem: slice(s.start, s.start + self.active) for stem, s in self._out.items()}
+        n, real = self.n_points, self.real
+        self._points = real[self._query].reshape(3, n)[:, :self.active]   # views into the value array
+        self._block = real[self._out].reshape(len(BLOCK_ROWS), n)[:, :self.active]
 
     def update_outputs(self, time_s):
-        real = self.real
-        real[self._origin] = self.field.elevation_at_origin(time_s)
+        self.real[self._origin] = self.field.elevation_at_origin(time_s)
         if not self.active:
             return
-        points = np.column_stack([real[s] for s in self._query])
         try:
-            kin = self.field.kinematics(time_s, points)
+            self.field.evaluate_into(time_s, self._points, self._block)
         except InputError as error:
             raise fmu_error(error) from None
-        out = self._out
-        real[out["elevation"]] = kin.elevation_m
-        real[out["velocity_x"]], real[out["velocity_y"]], real[out["velocity_z"]] = kin.velocity_m_s.T
-        real[out["acceleration_x"]], real[out["acceleration_y"]], real[out["acceleration_z"]] = \
-            kin.acceleration_m_s2.T
-        real[out["dynamic_pressure"]] = kin.dynamic_pressure_Pa
-        real[out["elevation_rate"]] = kin.elevation_rate_m_s
