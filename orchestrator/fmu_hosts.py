@@ -32,14 +32,17 @@ class ValueRefs(list):
     """Value references of a fixed list of Real variables, with reusable ctypes buffers.
 
     FMPy's ``getReal``/``setReal`` convert Python lists to ctypes arrays on every call, which
-    costs about 0.5 us per scalar; reusing buffers brings an exchange down to what the FMU
-    itself costs (about 0.1 us per scalar read from a pythonfmu FMU, 0.25 us per scalar set).
+    costs about 0.5 us per scalar; reusing buffers (and a numpy view of the value buffer) brings
+    an exchange down to what the FMU itself costs (about 0.1 us per scalar read from a pythonfmu
+    FMU, 0.25 us per scalar set).
     """
 
     def buffers(self):
+        """(value references, values, a float64 numpy view of values): ctypes arrays made once."""
         if not hasattr(self, "_buffers"):
             n = len(self)
-            self._buffers = ((fmi2ValueReference * n)(*self), (fmi2Real * n)())
+            values = (fmi2Real * n)()
+            self._buffers = ((fmi2ValueReference * n)(*self), values, np.frombuffer(values, dtype=float))
         return self._buffers
 
 
@@ -116,22 +119,20 @@ class FmpyHost(_Host):
         setter([var.valueReference], [value])
 
     def set_real_vr(self, refs, values) -> None:
-        c_refs, c_values = (refs if isinstance(refs, ValueRefs) else ValueRefs(refs)).buffers()
-        if not (isinstance(values, np.ndarray) and values.dtype == np.float64 and values.flags.c_contiguous):
-            values = np.ascontiguousarray(values, dtype=float)
-        if values.shape != (len(c_refs),):
-            raise ValueError(f"{values.shape[0] if values.ndim else 1} values for {len(c_refs)} references")
-        ctypes.memmove(c_values, values.ctypes.data, values.nbytes)
+        c_refs, c_values, view = (refs if isinstance(refs, ValueRefs) else ValueRefs(refs)).buffers()
+        if np.ndim(values) != 1 or len(values) != len(view):
+            raise ValueError(f"values of shape {np.shape(values)} for {len(c_refs)} references")
+        view[:] = values
         status = self._set_real(self._component, c_refs, len(c_refs), c_values)
         if status > 1:
             raise FMICallException(function="fmi2SetReal", status=status)
 
     def get_real_vr(self, refs) -> np.ndarray:
-        c_refs, c_values = (refs if isinstance(refs, ValueRefs) else ValueRefs(refs)).buffers()
+        c_refs, c_values, view = (refs if isinstance(refs, ValueRefs) else ValueRefs(refs)).buffers()
         status = self._get_real(self._component, c_refs, len(c_refs), c_values)
         if status > 1:
             raise FMICallException(function="fmi2GetReal", status=status)
-        return np.frombuffer(c_values, dtype=float).copy()
+        return view.copy()
 
     def step(self, step_s: float) -> None:
         if self.step_s is None:

@@ -131,27 +131,24 @@ class Master:
                                 for name, variables in self.recorded.items()}
         self._read_refs = {name: self.simulators[name].real_references(names)
                            for name, names in read_names.items() if names}
-        # every input of a simulator, written in one call: (refs, [(source, indices in its read,
-        # positions in the write, modes or None)])
+        # every input of a simulator, written in one call: its sources' reads concatenated, gathered
+        # into the order of its inputs; the positions of its "previous" and "secant" inputs
         writes = {}
         for target, conns in inputs_by_target.items():
             if not conns:
                 continue
-            by_source: dict[str, list[int]] = {}
-            for k, c in enumerate(conns):
-                by_source.setdefault(c.source, []).append(k)
-            parts = []
-            for source, ks in by_source.items():
-                cs = [conns[k] for k in ks]
-                modes = None if all(c.mode == "value" for c in cs) else np.array([MODES.index(c.mode) for c in cs])
-                parts.append((source, np.array([self._read_index[source][c.source_variable] for c in cs]),
-                              np.array(ks), modes))
-            writes[target] = (self.simulators[target].real_references([c.target_variable for c in conns]),
-                              len(conns), parts)
+            sources = list(dict.fromkeys(c.source for c in conns))
+            offsets = np.cumsum([0] + [len(self._read_index[source]) for source in sources])
+            gather = np.array([offsets[sources.index(c.source)] + self._read_index[c.source][c.source_variable]
+                               for c in conns], dtype=np.intp)
+            modes = np.array([MODES.index(c.mode) for c in conns])
+            previous, secant = np.flatnonzero(modes == 1), np.flatnonzero(modes == 2)
+            writes[target] = (self.simulators[target].real_references([c.target_variable for c in conns]), sources,
+                              gather, (previous, secant) if previous.size or secant.size else None)
         self._writes = writes
         self._ready = True
         self._outputs: dict[str, np.ndarray] = {}
-        self._previous: dict = {}
+        self._previous: dict[str, np.ndarray] = {}  # by target: its connections' source values at the last exchange
 
     def _read(self, name: str) -> np.ndarray:
         """The outputs of ``name`` that the master reads, read once until it is stepped or its inputs are set."""
@@ -169,19 +166,20 @@ class Master:
         return self._read(name)[self._recorded_index[name]]
 
     def _exchange(self, target: str) -> None:
-        if target not in self._writes:
+        plan = self._writes.get(target)
+        if plan is None:
             return
-        refs, n, parts = self._writes[target]
-        values = np.empty(n)
-        for source, indices, positions, modes in parts:
-            current = self._read(source)[indices]
-            if modes is None:  # every connection of this pair is "value"
-                values[positions] = current
-            else:
-                previous = self._previous.get((source, target), current)
-                values[positions] = np.where(modes == 0, current,
-                                             np.where(modes == 1, previous, (current - previous) / self.macro_step_s))
-                self._previous[(source, target)] = current
+        refs, sources, gather, lagged = plan
+        reads = [self._read(source) for source in sources]
+        current = (reads[0] if len(reads) == 1 else np.concatenate(reads))[gather]  # a new array
+        values = current
+        if lagged is not None:  # some connections deliver the previous value or the secant
+            previous_at, secant_at = lagged
+            previous = self._previous.get(target, current)
+            values = current.copy()
+            values[previous_at] = previous[previous_at]
+            values[secant_at] = (current[secant_at] - previous[secant_at]) / self.macro_step_s
+            self._previous[target] = current
         t0 = time.perf_counter()
         self.simulators[target].set_real_vr(refs, values)
         self.wall_s[target] += time.perf_counter() - t0

@@ -2,7 +2,7 @@
 import numpy as np
 from numba import njit
 
-from moorcosim.fmus.waves.vector_math import sincos
+from moorcosim.fmus.waves.vector_math import exp_nonpositive, sincos
 
 
 @njit
@@ -20,3 +20,24 @@ def test_sincos_matches_libm_to_two_ulp():
     s, c = _sincos_array(x)
     assert np.max(np.abs(s - np.sin(x))) <= 2 * np.finfo(float).eps
     assert np.max(np.abs(c - np.cos(x))) <= 2 * np.finfo(float).eps
+
+
+@njit
+def _exp_array(x):
+    out = np.empty_like(x)
+    for i in range(x.shape[0]):
+        out[i] = exp_nonpositive(x[i])
+    return out
+
+
+def test_exp_nonpositive_matches_libm_to_two_ulp():
+    rng = np.random.default_rng(11)
+    x = np.concatenate([-rng.exponential(30.0, 300_000), rng.uniform(-708.0, 0.0, 100_000),
+                        -np.arange(0, 1022) * np.log(2.0), [0.0, -0.0, -1e-300, -708.0]])
+    x = x[x >= -708.0]
+    got, want = _exp_array(x), np.exp(x)
+    assert np.max(np.abs(got - want) / want) <= 2 * np.finfo(float).eps
+    assert _exp_array(np.array([0.0]))[0] == 1.0
+    # below -708 (where 2^n would be subnormal) it flushes to 0: e^-708 = 3.3e-308
+    assert np.all(_exp_array(np.array([-708.1, -745.0, -1e4, -np.inf])) == 0.0)
+    assert np.isnan(_exp_array(np.array([np.nan]))[0])

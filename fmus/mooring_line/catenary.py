@@ -406,7 +406,9 @@ class CatenarySolution:
         Grounded part (0 <= s <= L_B): T = max(H - C_B w (L_B - s), 0), x = s + int_0^s T/EA ds.
         """
         length, ea, w, cb = self._length_m, self._ea_N, self._wet_weight_N_m, self._friction
-        s = np.atleast_1d(np.asarray(s_m, dtype=float))
+        s = s_m
+        if not (isinstance(s, np.ndarray) and s.dtype == np.float64 and s.ndim == 1):
+            s = np.atleast_1d(np.asarray(s_m, dtype=float))
         if s.ndim != 1:
             raise InputError("s_m", f"array of shape {s.shape}", "must be a scalar or a 1-D array")
         if s.size and not (s.min() >= 0.0 and s.max() <= length):  # also catches NaN
@@ -549,27 +551,34 @@ def _solve(anchor, fairlead, length, ea, w, seabed, cb, guess) -> CatenarySoluti
 
 
 def _make(anchor, e_h, x_t, z_t, h, v, lb, h_anchor, stiffness, regime, touchdown_x, length, ea, w, cb):
-    """The :class:`CatenarySolution` (its arrays read-only) of a solved line."""
+    """The :class:`CatenarySolution` of a solved line. Its vectors are rows of one read-only block
+    (one allocation instead of six); ``stiffness`` (3, 3), made for it, is frozen in place."""
     v_anchor = max(v - w * length, 0.0)
     ex, ey = float(e_h[0]), float(e_h[1])
-    touchdown = _frozen((anchor[0] + touchdown_x * ex, anchor[1] + touchdown_x * ey, anchor[2])) if lb > 0.0 else None
     friction = h - h_anchor
+    block = np.array(((-h * ex, -h * ey, -v),                       # fairlead force
+                      (h_anchor * ex, h_anchor * ey, v_anchor),     # anchor force
+                      (-friction * ex, -friction * ey, w * lb),     # seabed force
+                      (anchor[0] + touchdown_x * ex, anchor[1] + touchdown_x * ey, anchor[2]),  # touchdown
+                      (ex, ey, 0.0)))                               # e_h
+    block.setflags(write=False)
+    stiffness.setflags(write=False)
     return CatenarySolution(
-        fairlead_force_N=_frozen((-h * ex, -h * ey, -v)),
-        anchor_force_N=_frozen((h_anchor * ex, h_anchor * ey, v_anchor)),
-        seabed_force_N=_frozen((-friction * ex, -friction * ey, w * lb)),
+        fairlead_force_N=block[0],
+        anchor_force_N=block[1],
+        seabed_force_N=block[2],
         horizontal_tension_N=float(h),
         vertical_force_N=float(v),
         fairlead_tension_N=float(math.hypot(h, v)),
         anchor_tension_N=float(math.hypot(h_anchor, v_anchor)),
-        touchdown_m=touchdown,
+        touchdown_m=block[3] if lb > 0.0 else None,
         length_on_seabed_m=float(lb),
-        stiffness_N_m=_frozen(stiffness),
+        stiffness_N_m=stiffness,
         regime=regime,
         horizontal_span_m=float(x_t),
         vertical_span_m=float(z_t),
         _anchor_m=anchor if not anchor.flags.writeable else _frozen(anchor),
-        _e_h=_frozen(e_h),
+        _e_h=block[4],
         _length_m=length,
         _ea_N=ea,
         _wet_weight_N_m=w,

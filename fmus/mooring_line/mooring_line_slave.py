@@ -38,6 +38,7 @@ class MooringLine(TableSlave):
             self._water_a = slice(self.family("water_ax").start, self.family("water_az").stop)
             assert self._water_u.stop - self._water_u.start == 3 * water_nodes == self._water_a.stop - self._water_a.start
             self._water_nodes_out = [self.family(f"water_node_{a}") for a in "xyz"]
+            self._water_target = slice(self._water_nodes_out[0].start, self._water_nodes_out[2].stop)
         if node_outputs:
             self._nodes_out = [self.family(f"node_{a}") for a in "xyz"]
         self.line = None
@@ -57,7 +58,6 @@ class MooringLine(TableSlave):
             # water_nodes nodes (fairlead first), then y, then z, as the outputs are laid out
             top = self.line.line.node_r[::-1][: self.water_nodes]
             self._water_source = np.concatenate([top[:, k] for k in range(3)])
-            self._water_target = slice(self._water_nodes_out[0].start, self._water_nodes_out[2].stop)
         if self.node_outputs and self.node_outputs != parameters["n_elements"] + 1:
             raise InputError("n_elements", parameters["n_elements"],
                              f"must be {self.node_outputs - 1}: this FMU was built with {self.node_outputs} node "
@@ -96,18 +96,18 @@ class MooringLine(TableSlave):
             solution = self.line.solve(real[self._fairlead])
         except InputError as error:
             raise fmu_error(error) from None
-        fairlead, anchor = solution.fairlead_force_N, solution.anchor_force_N
         # a catenary's tension is least at the anchor: it grows with V(s) along the suspended part
         # and falls towards the anchor (friction) along the grounded part
         minimum = solution.anchor_tension_N
-        real[self._forces] = (*fairlead, solution.fairlead_tension_N, *anchor, minimum, minimum)
+        f0 = self._forces.start
+        real[f0:f0 + 3] = solution.fairlead_force_N
+        real[f0 + 4:f0 + 7] = solution.anchor_force_N
+        real[f0 + 3], real[f0 + 7], real[f0 + 8] = solution.fairlead_tension_N, minimum, minimum
         self.other[self._slack] = bool(minimum <= 0.0)
         if self.water_nodes or self.node_outputs:
             nodes = solution.state_at(self._qs_arc_lengths)[0]
-        if self.water_nodes:
-            water_nodes = nodes[::-1][: self.water_nodes]
-            for k, s in enumerate(self._water_nodes_out):
-                real[s] = water_nodes[:, k]
+        if self.water_nodes:  # fairlead first: x of each, then y, then z
+            real[self._water_target] = nodes[::-1][: self.water_nodes].T.ravel()
         if self.node_outputs:
             for k, s in enumerate(self._nodes_out):
                 real[s] = nodes[:, k]

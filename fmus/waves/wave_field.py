@@ -50,7 +50,7 @@ from moorcosim.fmus.common.validation import InputError, check_finite, check_pos
 from .components import WaveComponents
 from .current import CurrentProfile
 from .dispersion import wavenumber
-from .vector_math import sincos
+from .vector_math import exp_nonpositive, sincos
 
 __all__ = ["BLOCK_ROWS", "WaveField", "WaveKinematics"]
 
@@ -60,6 +60,33 @@ BLOCK_ROWS = ("elevation_m", "velocity_x_m_s", "velocity_y_m_s", "velocity_z_m_s
               "acceleration_y_m_s2", "acceleration_z_m_s2", "dynamic_pressure_Pa", "elevation_rate_m_s")
 # rows of the per-component table the kernel takes
 _K, _PHASE, _AMPLITUDE, _OMEGA, _W_VEL, _W_ACC, _W_PRESSURE, _EXP_2KH = range(8)
+
+
+@njit(cache=True, fastmath={"reassoc", "contract"})
+def _elevation_sums(amplitude, omega, cos_t, sin_t):
+    """(sum a cos(theta), sum a omega sin(theta)) over the components (m,) (compiled; summed in
+    whatever order vectorises: the result changes only by rounding)."""
+    e = e_rate = 0.0
+    for j in range(amplitude.shape[0]):
+        e += amplitude[j] * cos_t[j]
+        e_rate += amplitude[j] * omega[j] * sin_t[j]
+    return e, e_rate
+
+
+@njit(cache=True, fastmath={"reassoc", "contract"})
+def _kinematic_sums(w_vel, w_acc, w_pressure, cos_t, sin_t, cosh_t, sinh_t):
+    """The five weighted sums of one point (module docstring, before the ramp): horizontal
+    velocity, dynamic pressure, horizontal acceleration, vertical velocity, vertical acceleration
+    (compiled; summed in whatever order vectorises)."""
+    uh = uz = ah = az = pd = 0.0
+    for j in range(w_vel.shape[0]):
+        c, s, ch, sh = cos_t[j], sin_t[j], cosh_t[j], sinh_t[j]
+        uh += w_vel[j] * ch * c
+        pd += w_pressure[j] * ch * c
+        ah += w_acc[j] * ch * s
+        uz += w_vel[j] * sh * s
+        az -= w_acc[j] * sh * c
+    return uh, pd, ah, uz, az
 
 
 @njit(cache=True, fastmath={"contract"})
@@ -98,10 +125,7 @@ def _kinematics_kernel(points, t, table, h, r, r_rate, headings, current_z, curr
         z = max(points[2, i], -h)
         for j in range(m):
             sin_t[j], cos_t[j] = sincos(k[j] * a + time_phase[j])
-        e = e_rate = 0.0
-        for j in range(m):
-            e += amplitude[j] * cos_t[j]
-            e_rate += amplitude[j] * omega[j] * sin_t[j]
+        e, e_rate = _elevation_sums(amplitude, omega, cos_t, sin_t)
         out[8, i] = r * e_rate + r_rate * e
         e *= r
         out[0, i] = e
@@ -113,8 +137,10 @@ def _kinematics_kernel(points, t, table, h, r, r_rate, headings, current_z, curr
         wet[i] = True
         zs = min(0.0, max(-h, (z - e) * h / (h + e)))  # Wheeler-stretched z' in [-h, 0]
         for j in range(m):
-            e1 = np.exp(k[j] * zs)                           # e^{k z'}
-            e2 = exp_2kh[j] / e1 if e1 > 1e-150 else 0.0     # e^{-k(z' + 2h)} <= e^{k z'}
+            e1 = exp_nonpositive(k[j] * zs)                  # e^{k z'} (k z' <= 0)
+            big = e1 > 1e-150                                # (a select before the division vectorises)
+            e2 = exp_2kh[j] / (e1 if big else 1.0)           # e^{-k(z' + 2h)} <= e^{k z'}
+            e2 = e2 if big else 0.0
             cosh_t[j] = e1 + e2                              # 2 e^{-kh} cosh(k(z'+h))
             sinh_t[j] = e1 - e2                              # 2 e^{-kh} sinh(k(z'+h))
         if 2.0 * k_min * (zs + h) < 0.5:
@@ -122,14 +148,7 @@ def _kinematics_kernel(points, t, table, h, r, r_rate, headings, current_z, curr
                 q = -2.0 * (zs + h) * k[j]
                 if q > -0.5:
                     sinh_t[j] = np.exp(zs * k[j]) * (-np.expm1(q))
-        uh = uz = ah = az = pd = 0.0
-        for j in range(m):
-            c, s, ch, sh = cos_t[j], sin_t[j], cosh_t[j], sinh_t[j]
-            uh += w_vel[j] * ch * c
-            pd += w_pressure[j] * ch * c
-            ah += w_acc[j] * ch * s
-            uz += w_vel[j] * sh * s
-            az -= w_acc[j] * sh * c
+        uh, pd, ah, uz, az = _kinematic_sums(w_vel, w_acc, w_pressure, cos_t, sin_t, cosh_t, sinh_t)
         current = np.interp(z, current_z, current_speed) if current_z.shape[0] else 0.0
         out[1, i] = r * uh * cos_b + current * cos_c
         out[2, i] = r * uh * sin_b + current * sin_c
