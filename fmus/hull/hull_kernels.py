@@ -7,8 +7,17 @@ speed (a 0.1 s hull step makes 4 Runge-Kutta stages, each a full load evaluation
 
 numba cannot format exception messages, so the kernels return a status instead of raising:
 ``OK``, ``TILTED`` (the axis tilts beyond the model's limit), ``DRY`` (the waterline reaches the
-keel) or ``ON_SEABED`` (the keel touches the seabed); the Python callers raise
-:class:`.morison_strips.HullStateError` with the numbers.
+keel) or ``ON_SEABED`` (the keel touches the seabed); the packed entry points also ``BAD_INPUT``
+(a held input is not finite) and ``NON_FINITE`` (the advanced state is not); the Python callers
+raise :class:`.morison_strips.HullStateError` or the InputError with the numbers.
+
+Packed entry points. numba's dispatch costs about 0.4 us per argument of a call from Python, so
+the per-step calls of :class:`.hull_model.HullModel` (:func:`advance_held`, :func:`hull_outputs`,
+:func:`lay_points`) take the hull's constants as one vector ``body`` (``HullModel._body``):
+the 12 ``hydro`` parameters below at their indices, then ``B_MASS`` (kg), ``B_INERTIA`` (3,)
+principal body inertia (kg m2), ``B_SEABED`` seabed z (m), ``B_WEIGHT`` (3,) weight -m g ez (N),
+``B_CG_REST`` (3,) CG at rest (m), ``B_UNIT`` (n,) strip centres / L, then the body-fixed
+fairleads b_j (k, 3) row-major (m); n and k follow from the shapes of the inputs.
 
 Parameter vector of the water loads (``hydro``, built by ``MorisonHull.kernel_parameters``), by
 index: ``KEEL_S`` sigma of the keel from the CG along the axis (m, < 0), ``RADIUS`` (m),
@@ -24,10 +33,12 @@ import math
 import numpy as np
 from numba import njit
 
-OK, TILTED, DRY, ON_SEABED = 0, 1, 2, 3
+OK, TILTED, DRY, ON_SEABED, BAD_INPUT, NON_FINITE = 0, 1, 2, 3, 4, 5
 (KEEL_S, RADIUS, MIN_COS_TILT, C_DRAG, C_INERTIA, RHO_G_AREA, MA, RHO_G_INERTIA, RHO_G, AREA, A33,
  C_KEEL_DRAG) = range(12)
 N_HYDRO_PARAMETERS = 12
+# offsets in the packed ``body`` vector (module docstring); the hydro parameters are its first 12
+B_MASS, B_INERTIA, B_SEABED, B_WEIGHT, B_CG_REST, B_UNIT = 12, 13, 16, 17, 20, 23
 
 
 @njit(cache=True)
@@ -195,13 +206,19 @@ def state_derivative(y, hydro, unit, strip_u, a_sum, a_unit_sum, keel_u, keel_a,
     if status != OK:
         return status
     rot = np.array([[r00, r01, r02], [r10, r11, r12], [r20, r21, r22]])
-    g = rot @ held_c
     for k in range(3):
         force[k] += held_force[k]
+    # eps_ikl (R C)_kl, and I_e = R diag(I_b) R^T, as explicit sums (no BLAS call for 3x3)
+    g = np.empty((3, 3))
+    inertia_earth = np.empty((3, 3))
+    for i in range(3):
+        for j in range(3):
+            g[i, j] = rot[i, 0] * held_c[0, j] + rot[i, 1] * held_c[1, j] + rot[i, 2] * held_c[2, j]
+            inertia_earth[i, j] = (rot[i, 0] * inertia_body[0] * rot[j, 0] + rot[i, 1] * inertia_body[1] * rot[j, 1]
+                                   + rot[i, 2] * inertia_body[2] * rot[j, 2])
     moment[0] += g[1, 2] - g[2, 1]
     moment[1] += g[2, 0] - g[0, 2]
     moment[2] += g[0, 1] - g[1, 0]
-    inertia_earth = (rot * inertia_body) @ rot.T                     # R diag(I_b) R^T
     acc = accelerations(mass, inertia_earth, added, force, moment, wx, wy, wz)
     cf, sf, ct = math.cos(phi), math.sin(phi), math.cos(theta)
     c = q * sf + r * cf
@@ -246,3 +263,144 @@ def advance_rk4(y, duration_s, n_steps, surface_rate, hydro, unit, strip_u, a_su
             return status, ys
         y = y + (h / 6.0) * (k1 + 2.0 * (k2 + k3) + k4)
     return OK, y
+
+
+# -- packed entry points (one call from Python per step; module docstring) ---------------------------
+@njit(cache=True)
+def _finite_2d(a):
+    """True when every element of the 2-D array a is finite."""
+    for i in range(a.shape[0]):
+        for j in range(a.shape[1]):
+            if not math.isfinite(a[i, j]):
+                return False
+    return True
+
+
+@njit(cache=True)
+def _finite_1d(a):
+    """True when every element of the 1-D array a is finite."""
+    for i in range(a.shape[0]):
+        if not math.isfinite(a[i]):
+            return False
+    return True
+
+
+@njit(cache=True)
+def inputs_finite(forces, velocity, acceleration, pressure, elevation, elevation_rate):
+    """True when every held input (as :func:`advance_held` takes them) is finite."""
+    return (_finite_2d(forces) and _finite_2d(velocity) and _finite_2d(acceleration) and _finite_1d(pressure)
+            and _finite_1d(elevation) and _finite_1d(elevation_rate))
+
+
+@njit(cache=True)
+def advance_held(y, duration_s, n_steps, body, forces, velocity, acceleration, pressure, elevation, elevation_rate):
+    """:func:`advance_rk4` from the raw held inputs; returns (status, state).
+
+    body: packed constants (module docstring); forces (k, 3) N on the fairleads; velocity,
+    acceleration (n + 1, 3) m/s, m/s2 and pressure (n + 1,) Pa at the water points (0 the keel
+    centre, then the strips); elevation (n + 1,) m, its last the surface at the hull; elevation_rate
+    (n + 1,) m/s, its last the surface's rate, or empty (the surface held still). Every input is
+    checked finite first (else BAD_INPUT), and the result (else NON_FINITE). The held values are
+    those of ``HullModel._held``: sum_i a_i, sum_i unit_i a_i, sum_j F_j + weight and
+    C = sum_j b_j F_j^T (:func:`state_derivative`).
+    """
+    if not inputs_finite(forces, velocity, acceleration, pressure, elevation, elevation_rate):
+        return BAD_INPUT, y.copy()
+    n, k = velocity.shape[0] - 1, forces.shape[0]
+    unit = body[B_UNIT:B_UNIT + n]
+    fairleads = body[B_UNIT + n:B_UNIT + n + 3 * k].reshape((k, 3))
+    strip_u = np.empty((n, 3))
+    a_sum, a_unit_sum = np.zeros(3), np.zeros(3)
+    keel_u, keel_a = np.empty(3), np.empty(3)
+    held_force, held_c = np.empty(3), np.zeros((3, 3))
+    for c in range(3):
+        keel_u[c], keel_a[c] = velocity[0, c], acceleration[0, c]
+        for i in range(n):
+            strip_u[i, c] = velocity[i + 1, c]
+            a_sum[c] += acceleration[i + 1, c]
+            a_unit_sum[c] += unit[i] * acceleration[i + 1, c]
+        total = 0.0
+        for j in range(k):
+            total += forces[j, c]
+            for r in range(3):
+                held_c[r, c] += fairleads[j, r] * forces[j, c]
+        held_force[c] = total + body[B_WEIGHT + c]
+    rate = elevation_rate[n] if elevation_rate.shape[0] > 0 else 0.0
+    status, out = advance_rk4(y, duration_s, n_steps, rate, body[:N_HYDRO_PARAMETERS], unit, strip_u, a_sum,
+                              a_unit_sum, keel_u, keel_a, pressure[0], elevation[n], body[B_MASS],
+                              body[B_INERTIA:B_INERTIA + 3], body[B_SEABED], held_force, held_c)
+    if status == OK and not _finite_1d(out):
+        return NON_FINITE, out
+    return status, out
+
+
+@njit(cache=True)
+def _points_along_axis(x0, x1, x2, ex, ey, ez, keel_s, length, unit, points):
+    """points (n + 1, 3): the keel centre x + sigma_k e, then the strip centres x + (sigma_k + L unit_i) e (m)."""
+    for c, (xc, ec) in enumerate(((x0, ex), (x1, ey), (x2, ez))):
+        points[0, c] = xc + keel_s * ec
+        for i in range(unit.shape[0]):
+            points[i + 1, c] = xc + (keel_s + length * unit[i]) * ec
+
+
+@njit(cache=True)
+def hull_outputs(y, body, surface_z, fairleads_out, motions_out, points_out):
+    """The outputs of the state y (12,) for the surface at z = surface_z (m); returns (status, L).
+
+    Writes, earth frame: fairleads_out (k, 6) [x + R b_j, v + omega_e x (R b_j)] (m, m/s);
+    motions_out (12,) offsets (x - x_rest, Euler angles) and rates (v, dTheta/dt = B^-1 omega,
+    :mod:`.rigid_body`); points_out (n + 1, 3) the water points laid over the wetted length
+    L = (surface_z - k_z) / e_z. Nothing is written unless the status is OK.
+    """
+    x0, x1, x2, v0, v1, v2 = y[0], y[1], y[2], y[3], y[4], y[5]
+    phi, theta, psi, p, q, r = y[6], y[7], y[8], y[9], y[10], y[11]
+    r00, r01, r02, r10, r11, r12, r20, r21, r22 = rotation_entries(phi, theta, psi)
+    status, length = wetted_length(body, r22, x2 + body[KEEL_S] * r22, surface_z)
+    if status != OK:
+        return status, 0.0
+    wx, wy, wz = r00 * p + r01 * q + r02 * r, r10 * p + r11 * q + r12 * r, r20 * p + r21 * q + r22 * r
+    n, k = points_out.shape[0] - 1, fairleads_out.shape[0]
+    fairleads = body[B_UNIT + n:B_UNIT + n + 3 * k].reshape((k, 3))
+    for j in range(k):
+        b0, b1, b2 = fairleads[j, 0], fairleads[j, 1], fairleads[j, 2]
+        fairleads_out[j, 0] = b0 * r00 + b1 * r01 + b2 * r02 + x0
+        fairleads_out[j, 1] = b0 * r10 + b1 * r11 + b2 * r12 + x1
+        fairleads_out[j, 2] = b0 * r20 + b1 * r21 + b2 * r22 + x2
+        fairleads_out[j, 3] = (b0 * (wy * r20 - wz * r10) + b1 * (wy * r21 - wz * r11) + b2 * (wy * r22 - wz * r12)
+                               + v0)
+        fairleads_out[j, 4] = (b0 * (wz * r00 - wx * r20) + b1 * (wz * r01 - wx * r21) + b2 * (wz * r02 - wx * r22)
+                               + v1)
+        fairleads_out[j, 5] = (b0 * (wx * r10 - wy * r00) + b1 * (wx * r11 - wy * r01) + b2 * (wx * r12 - wy * r02)
+                               + v2)
+    cf, sf, ct = math.cos(phi), math.sin(phi), math.cos(theta)
+    c = q * sf + r * cf
+    motions_out[0] = x0 - body[B_CG_REST]
+    motions_out[1] = x1 - body[B_CG_REST + 1]
+    motions_out[2] = x2 - body[B_CG_REST + 2]
+    motions_out[3], motions_out[4], motions_out[5] = phi, theta, psi
+    motions_out[6], motions_out[7], motions_out[8] = v0, v1, v2
+    motions_out[9], motions_out[10], motions_out[11] = p + c * math.tan(theta), q * cf - r * sf, c / ct
+    _points_along_axis(x0, x1, x2, r02, r12, r22, body[KEEL_S], length, body[B_UNIT:B_UNIT + n], points_out)
+    return OK, length
+
+
+@njit(cache=True)
+def lay_points(y, body, ahead_s, surface_z, points_out):
+    """points_out (n + 1, 3): the water points for the surface z = surface_z (m) on the hull moved on
+    its velocity and Euler-angle rates by ahead_s (s; not moved unless > 0), first order:
+    x + t v, Theta + t B^-1 omega. Returns the status (nothing written unless OK)."""
+    x0, x1, x2, phi, theta, psi = y[0], y[1], y[2], y[6], y[7], y[8]
+    if ahead_s > 0.0:
+        p, q, r = y[9], y[10], y[11]
+        cf, sf, ct = math.cos(phi), math.sin(phi), math.cos(theta)
+        c = q * sf + r * cf
+        d_phi, d_theta, d_psi = p + c * math.tan(theta), q * cf - r * sf, c / ct
+        x0, x1, x2 = x0 + ahead_s * y[3], x1 + ahead_s * y[4], x2 + ahead_s * y[5]
+        phi, theta, psi = phi + ahead_s * d_phi, theta + ahead_s * d_theta, psi + ahead_s * d_psi
+    _, _, r02, _, _, r12, _, _, r22 = rotation_entries(phi, theta, psi)
+    status, length = wetted_length(body, r22, x2 + body[KEEL_S] * r22, surface_z)
+    if status != OK:
+        return status
+    n = points_out.shape[0] - 1
+    _points_along_axis(x0, x1, x2, r02, r12, r22, body[KEEL_S], length, body[B_UNIT:B_UNIT + n], points_out)
+    return OK

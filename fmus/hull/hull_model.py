@@ -36,6 +36,11 @@ from .spar import Spar
 
 __all__ = ["HullModel", "HullOutputs", "WaterKinematics"]
 
+#: the held inputs as check_inputs names them, with their units
+_FIELDS = (("fairlead_forces_N", "N"), ("water_velocity_m_s", "m/s"), ("water_acceleration_m_s2", "m/s2"),
+           ("water_dynamic_pressure_Pa", "Pa"), ("water_elevation_m", "m"), ("water_elevation_rate_m_s", "m/s"))
+_NO_RATE = np.zeros(0)      # elevation rate not given: the surface held still over the step
+
 
 class WaterKinematics(NamedTuple):
     """Water at the hull's n + 1 water points (point 0 the keel centre, 1..n the strip centres, keel up).
@@ -103,6 +108,13 @@ class HullModel:
         self._fairleads_body = np.array(spar.fairleads_body_m)           # (k, 3)
         self._weight = np.array([0.0, 0.0, -spar.mass_kg * self.g_m_s2])
         self._cg_rest = np.array([0.0, 0.0, spar.cg_z_m])
+        #: every constant of the per-step kernels in one vector (layout: :mod:`.hull_kernels`, ``B_*``)
+        self._body = np.concatenate([self.hydro.kernel_parameters, [self._mass], self._inertia_body, [-self.depth_m],
+                                     self._weight, self._cg_rest, self.hydro._unit, self._fairleads_body.ravel()])
+        n, k = self.n_points, self.n_fairleads
+        self._shapes = ((k, 3), (n, 3), (n, 3), (n,), (n,), (n,))      # held inputs, in the order of _FIELDS
+        self._still = self.still_water()                                # defaults of advance (never written)
+        self._no_forces = np.zeros((k, 3))
 
     # -- sizes and states --------------------------------------------------------------------------
     @property
@@ -156,13 +168,24 @@ class HullModel:
         m/s) was computed and (lead_steps - 1) steps after this state: laid for the surface
         eta + lead h d(eta)/dt on the hull moved on its velocity and Euler-angle rates by
         (lead - 1) h (first order; lead = 1: the hull as it is)."""
+        points = np.empty((self.n_points, 3))
+        self.water_points_ahead_into(state, surface_z_m, surface_rate_m_s, step_s, lead_steps, points)
+        return points
+
+    def water_points_ahead_into(self, state, surface_z_m: float, surface_rate_m_s: float, step_s: float,
+                                lead_steps: int, points_out: np.ndarray) -> None:
+        """:meth:`water_points_ahead` written into ``points_out`` (n + 1, 3), any memory layout
+        (:func:`.hull_kernels.lay_points`)."""
         y = np.asarray(state, dtype=float)
         ahead = (lead_steps - 1) * step_s
-        if ahead > 0.0:
-            y = y.copy()
-            y[POSITION] += ahead * y[VELOCITY]
-            y[EULER] += ahead * euler_rates(y[EULER], y[OMEGA])
-        return self.water_points(y, surface_z_m + lead_steps * step_s * surface_rate_m_s)
+        surface_z = float(surface_z_m + lead_steps * step_s * surface_rate_m_s)
+        if kernels.lay_points(y, self._body, float(ahead), surface_z, points_out) != kernels.OK:
+            if ahead > 0.0:                     # the moved hull, as laid, to name the numbers
+                y = y.copy()
+                y[POSITION] += ahead * y[VELOCITY]
+                y[EULER] += ahead * euler_rates(y[EULER], y[OMEGA])
+            self.water_points(y, surface_z)     # raises HullStateError
+            raise HullStateError("the hull left the model's range")  # pragma: no cover - the above raises
 
     def wetted_length_m(self, state, surface_z_m: float = 0.0) -> float:
         """Wetted length along the axis from the keel to the surface z = surface_z_m, m."""
@@ -171,47 +194,74 @@ class HullModel:
     def outputs(self, state, surface_z_m: float = 0.0) -> HullOutputs:
         """Everything the hull reports in the state (12,), the water points laid for the surface at
         z = surface_z_m (m); see :class:`HullOutputs`."""
-        x0, x1, x2, v0, v1, v2, phi, theta, psi, p, q, r = np.asarray(state, dtype=float).tolist()
-        entries = rotation_entries(phi, theta, psi)
-        r00, r01, r02, r10, r11, r12, r20, r21, r22 = entries
-        wx, wy, wz = r00 * p + r01 * q + r02 * r, r10 * p + r11 * q + r12 * r, r20 * p + r21 * q + r22 * r
-        # positions x + R b and velocities v + omega_e x (R b), both from b @ (stacked matrix)
-        transform = np.array([[r00, r10, r20, wy * r20 - wz * r10, wz * r00 - wx * r20, wx * r10 - wy * r00],
-                              [r01, r11, r21, wy * r21 - wz * r11, wz * r01 - wx * r21, wx * r11 - wy * r01],
-                              [r02, r12, r22, wy * r22 - wz * r12, wz * r02 - wx * r22, wx * r12 - wy * r02]])
-        fairleads = self._fairleads_body @ transform + [x0, x1, x2, v0, v1, v2]
-        cf, sf, ct = math.cos(phi), math.sin(phi), math.cos(theta)
-        c = q * sf + r * cf
-        motions = np.array([x0 - self._cg_rest[0], x1 - self._cg_rest[1], x2 - self._cg_rest[2], phi, theta, psi,
-                            v0, v1, v2, p + c * math.tan(theta), q * cf - r * sf, c / ct])
+        fairleads, motions = np.empty((self.n_fairleads, 6)), np.empty(12)
+        points = np.empty((self.n_points, 3))
+        length = self.outputs_into(state, surface_z_m, fairleads, motions, points)
+        return HullOutputs(fairleads[:, :3], fairleads[:, 3:], motions[:6], motions[6:], length, points)
+
+    def outputs_into(self, state, surface_z_m: float, fairleads_out: np.ndarray, motions_out: np.ndarray,
+                     points_out: np.ndarray) -> float:
+        """:meth:`outputs` written into arrays of any memory layout (e.g. views of an FMU's values):
+        fairleads_out (k, 6) positions (m) then velocities (m/s), motions_out (12,) offsets then rates,
+        points_out (n + 1, 3); returns the wetted length (m). Nothing is written if the state is out
+        of the model's range (HullStateError). Positions x + R b_j, velocities v + omega_e x (R b_j);
+        :func:`.hull_kernels.hull_outputs`."""
+        y = np.asarray(state, dtype=float)
         surface_z = float(surface_z_m)
-        length = self.hydro.checked_length(r22, x2 + self.spar.keel_body_z_m * r22, surface_z)
-        return HullOutputs(fairleads[:, :3], fairleads[:, 3:], motions[:6], motions[6:], length,
-                           self.hydro.points_along_axis([x0, x1, x2], [r02, r12, r22], length))
+        status, length = kernels.hull_outputs(y, self._body, surface_z, fairleads_out, motions_out, points_out)
+        if status != kernels.OK:                # raises HullStateError: tilted or out of the water
+            r22 = rotation_entries(float(y[6]), float(y[7]), float(y[8]))[8]
+            self.hydro.checked_length(r22, float(y[2]) + self.spar.keel_body_z_m * r22, surface_z)
+            raise HullStateError("the hull left the model's range")  # pragma: no cover - the above raises
+        return length
 
     # -- dynamics --------------------------------------------------------------------------------------
     def check_inputs(self, water: WaterKinematics, fairlead_forces_N) -> np.ndarray:
         """Validate held inputs (shapes, finite); return the fairlead forces as a (k, 3) array."""
+        arrays = self._shaped_inputs(water, fairlead_forces_N)
+        if not kernels.inputs_finite(*arrays):
+            self._name_non_finite(arrays)
+        return arrays[0]
+
+    def _shaped_inputs(self, water: WaterKinematics, fairlead_forces_N) -> tuple:
+        """The held inputs as float arrays (forces, velocity, acceleration, pressure, elevation,
+        elevation rate or an empty array), their shapes checked: InputError naming the first misshapen
+        field. Finiteness is the caller's (:func:`.hull_kernels.inputs_finite`, :meth:`_name_non_finite`)."""
+        rate = water.elevation_rate_m_s
+        try:
+            arrays = (np.asarray(fairlead_forces_N, dtype=float), np.asarray(water.velocity_m_s, dtype=float),
+                      np.asarray(water.acceleration_m_s2, dtype=float),
+                      np.asarray(water.dynamic_pressure_Pa, dtype=float), np.asarray(water.elevation_m, dtype=float),
+                      _NO_RATE if rate is None else np.asarray(rate, dtype=float))
+        except (TypeError, ValueError):
+            arrays = None
+        if arrays is not None and ((arrays[0].shape, arrays[1].shape, arrays[2].shape, arrays[3].shape,
+                                    arrays[4].shape) == self._shapes[:5]
+                                   and (rate is None or arrays[5].shape == self._shapes[5])):
+            return arrays
+        return self._shaped_inputs_in_turn(water, fairlead_forces_N)    # raises, naming the field
+
+    def _shaped_inputs_in_turn(self, water: WaterKinematics, fairlead_forces_N) -> tuple:
+        """:meth:`_shaped_inputs` one field after the other (the path that names a misshapen field)."""
         forces = np.asarray(fairlead_forces_N, dtype=float)
-        if forces.shape != (self.n_fairleads, 3):
-            raise InputError("fairlead_forces_N", forces.shape, f"must have shape ({self.n_fairleads}, 3)")
-        n = self.n_points
-        arrays = (("fairlead_forces_N", forces, (self.n_fairleads, 3), "N"),
-                  ("water_velocity_m_s", water.velocity_m_s, (n, 3), "m/s"),
-                  ("water_acceleration_m_s2", water.acceleration_m_s2, (n, 3), "m/s2"),
-                  ("water_dynamic_pressure_Pa", water.dynamic_pressure_Pa, (n,), "Pa"),
-                  ("water_elevation_m", water.elevation_m, (n,), "m"))
-        if water.elevation_rate_m_s is not None:
-            arrays += (("water_elevation_rate_m_s", water.elevation_rate_m_s, (n,), "m/s"),)
-        total = 0.0
-        for name, value, shape, _ in arrays:
-            if np.shape(value) != shape:
-                raise InputError(name, np.shape(value), f"must have shape {shape}")
-            total += np.add.reduce(value, axis=None)
-        if not math.isfinite(total):           # slow path only when something is not finite: name it
-            for name, value, _, unit in arrays:
-                check_finite(name, np.asarray(value, dtype=float), unit)
-        return forces
+        if forces.shape != self._shapes[0]:
+            raise InputError("fairlead_forces_N", forces.shape, f"must have shape {self._shapes[0]}")
+        arrays = [forces]
+        rate = water.elevation_rate_m_s
+        values = (water.velocity_m_s, water.acceleration_m_s2, water.dynamic_pressure_Pa, water.elevation_m)
+        for k, value in enumerate(values if rate is None else values + (rate,), 1):
+            if np.shape(value) != self._shapes[k]:
+                raise InputError(_FIELDS[k][0], np.shape(value), f"must have shape {self._shapes[k]}")
+            arrays.append(np.asarray(value, dtype=float))
+        if rate is None:
+            arrays.append(_NO_RATE)
+        return tuple(arrays)
+
+    @staticmethod
+    def _name_non_finite(arrays: tuple) -> None:
+        """Raise the InputError naming the first non-finite element of the held inputs (the slow path)."""
+        for (name, unit), value in zip(_FIELDS, arrays):
+            check_finite(name, value, unit)
 
     def _held(self, water: WaterKinematics, forces: np.ndarray) -> tuple:
         """The arguments of :func:`.hull_kernels.state_derivative` after the state, for inputs held at
@@ -236,8 +286,8 @@ class HullModel:
     def derivative(self, state, water: WaterKinematics | None = None, fairlead_forces_N=None) -> np.ndarray:
         """dy/dt (12,) of the state (12,) for water kinematics and fairlead forces (k, 3), N, earth frame
         (defaults: still water, no forces)."""
-        water = self.still_water() if water is None else water
-        forces = np.zeros((self.n_fairleads, 3)) if fairlead_forces_N is None else fairlead_forces_N
+        water = self._still if water is None else water
+        forces = self._no_forces if fairlead_forces_N is None else fairlead_forces_N
         forces = self.check_inputs(water, forces)
         y = np.asarray(state, dtype=float)
         dy = np.empty(STATE_SIZE)
@@ -262,15 +312,16 @@ class HullModel:
         duration_s = float(duration_s)
         if not (math.isfinite(duration_s) and duration_s > 0.0):
             raise InputError("duration_s", duration_s, "must be > 0 s", "s")
-        water = self.still_water() if water is None else water
-        forces = np.zeros((self.n_fairleads, 3)) if fairlead_forces_N is None else fairlead_forces_N
-        forces = self.check_inputs(water, forces)
+        water = self._still if water is None else water
+        forces = self._no_forces if fairlead_forces_N is None else fairlead_forces_N
+        arrays = self._shaped_inputs(water, forces)
         n = max(1, int(math.ceil(duration_s / self.max_step_s - 1e-9)))   # equal steps of at most max_step_s
-        rate = 0.0 if water.elevation_rate_m_s is None else float(water.elevation_rate_m_s[-1])
-        status, y = kernels.advance_rk4(np.asarray(state, dtype=float), duration_s, n, rate,
-                                        *self._held(water, forces))
+        # one compiled call: finiteness of the inputs, the held values of _held, RK4, finiteness of the result
+        status, y = kernels.advance_held(np.asarray(state, dtype=float), duration_s, n, self._body, *arrays)
         if status != kernels.OK:
+            if status == kernels.BAD_INPUT:
+                self._name_non_finite(arrays)
+            if status == kernels.NON_FINITE:
+                raise HullStateError("the hull state became non-finite")
             self._raise_state_error(y, float(water.elevation_m[-1]))
-        if not np.all(np.isfinite(y)):
-            raise HullStateError("the hull state became non-finite")
         return y

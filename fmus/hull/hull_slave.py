@@ -8,7 +8,7 @@ fmi2GetFMUstate/fmi2SetFMUstate. No ``from __future__`` import here: pythonfmu p
 to this file when it bakes in the build-time arguments.
 """
 
-import numpy as np
+import math
 
 from moorcosim.fmus.common.slave import TableSlave
 from moorcosim.fmus.common.validation import InputError, check_integer
@@ -24,60 +24,71 @@ class Hull(TableSlave):
         super().__init__(hull_table(n_strips), **kwargs)
         index = self.table.index
         self.n_strips = n_strips
-        self._forces = np.array([index(f"fairlead{j}_f{a}") for j in range(1, N_LINES + 1) for a in "xyz"])
-        self._water = {stem: self.family(stem) for stem, _, _ in WATER_FAMILIES}
+        real, n = self.real, n_strips + 1
+        # Inputs and outputs are read and written through views of self.real made once here (the
+        # wrapper only ever assigns into self.real, never rebinds it): no copies, no rebuilding per step.
+        forces = self._block([index(f"fairlead{j}_f{a}") for j in range(1, N_LINES + 1) for a in "xyz"], "forces")
+        w = {stem: self.family(stem) for stem, _, _ in WATER_FAMILIES}
         for first, last in (("water_vx", "water_vz"), ("water_ax", "water_az")):
-            if self._water[last].stop - self._water[first].start != 3 * (n_strips + 1):
+            if w[last].stop - w[first].start != 3 * n:
                 raise ValueError(f"Hull: the families {first} .. {last} must be contiguous")
-        self._fairlead_out = np.array([index(f"fairlead{j}_{q}{a}") for j in range(1, N_LINES + 1)
-                                       for q in ("", "v") for a in "xyz"])
-        self._motions = np.array([index(name) for name, _, _ in MOTIONS] + [index(name) for name in RATE_NAMES])
+        self._forces_in = real[forces].reshape(N_LINES, 3)
+        # the families are contiguous, x, y, z in turn: (3, n) blocks viewed as (n, 3)
+        self._water_in = WaterKinematics(real[w["water_vx"].start:w["water_vz"].stop].reshape(3, n).T,
+                                         real[w["water_ax"].start:w["water_az"].stop].reshape(3, n).T,
+                                         real[w["water_pressure"]], real[w["water_elevation"]],
+                                         real[w["water_elevation_rate"]])
+        fairleads = self._block([index(f"fairlead{j}_{q}{a}") for j in range(1, N_LINES + 1) for q in ("", "v")
+                                 for a in "xyz"], "fairlead outputs")
+        motions = self._block([index(name) for name, _, _ in MOTIONS] + [index(name) for name in RATE_NAMES],
+                              "motions and rates")
+        points = self._block([index(f"water_point_{a}[{i}]") for a in "xyz" for i in range(1, n + 1)], "water points")
+        self._fairleads_out = real[fairleads].reshape(N_LINES, 6)   # positions then velocities, per line
+        self._motions_out = real[motions]                           # offsets then rates
+        self._points_out = real[points].reshape(3, n).T             # (n, 3) view of the x, y, z families
         self._wetted = index("wetted_length")
-        self._surface = index(f"water_elevation[{n_strips + 1}]")  # eta at the hull: the top strip's
-        self._surface_rate = index(f"water_elevation_rate[{n_strips + 1}]")
+        self._surface = index(f"water_elevation[{n}]")  # eta at the hull: the top strip's
+        self._surface_rate = index(f"water_elevation_rate[{n}]")
         self._last_step_s = 0.0
-        self._points = [self.family(f"water_point_{a}") for a in "xyz"]
         self.model = None
         self.state = None
+
+    @staticmethod
+    def _block(vrs, what: str) -> slice:
+        """The slice of the consecutive value references ``vrs`` (ValueError if they are not)."""
+        if vrs != list(range(vrs[0], vrs[0] + len(vrs))):
+            raise ValueError(f"Hull: the {what} must have consecutive value references")
+        return slice(vrs[0], vrs[0] + len(vrs))
 
     def setup(self, parameters):
         self.model, self.state = build_hull(parameters, self.n_strips)
         self._lead_steps = check_integer("surface_lead_steps", parameters["surface_lead_steps"], 0, 10)
 
-    def _water_inputs(self) -> WaterKinematics:
-        # the families are contiguous, x, y, z in turn: (3, n) blocks viewed as (n, 3)
-        real, w, n = self.real, self._water, self.n_strips + 1
-        velocity = real[w["water_vx"].start:w["water_vz"].stop].reshape(3, n).T
-        acceleration = real[w["water_ax"].start:w["water_az"].stop].reshape(3, n).T
-        return WaterKinematics(velocity, acceleration, real[w["water_pressure"]], real[w["water_elevation"]],
-                               real[w["water_elevation_rate"]])
-
     def advance(self, time_s, step_s):
         self._last_step_s = float(step_s)
         try:
-            self.state = self.model.advance(self.state, step_s, self._water_inputs(),
-                                            self.real[self._forces].reshape(N_LINES, 3))
+            self.state = self.model.advance(self.state, step_s, self._water_in, self._forces_in)
         except InputError as error:
             raise fmu_error(error) from None
 
     def update_outputs(self, time_s):
         real = self.real
         surface_z, surface_rate = float(real[self._surface]), float(real[self._surface_rate])
-        for name, value, unit in (("water_elevation_m", surface_z, "m"), ("water_elevation_rate_m_s", surface_rate,
-                                                                          "m/s")):
-            if not np.isfinite(value):
-                raise fmu_error(InputError(name, value, "must be a finite number", unit, (self.n_strips,)))
-        # outputs at the end of the step: the surface then, eta one step on (the inputs are of its start)
-        out = self.model.outputs(self.state, surface_z + self._last_step_s * surface_rate)
-        real[self._fairlead_out] = np.hstack([out.fairlead_positions_m, out.fairlead_velocities_m_s]).ravel()
-        real[self._motions] = np.concatenate([out.offsets, out.rates])
-        real[self._wetted] = out.wetted_length_m
+        if not (math.isfinite(surface_z) and math.isfinite(surface_rate)):
+            for name, value, unit in (("water_elevation_m", surface_z, "m"),
+                                      ("water_elevation_rate_m_s", surface_rate, "m/s")):
+                if not math.isfinite(value):
+                    raise fmu_error(InputError(name, value, "must be a finite number", unit, (self.n_strips,)))
+        # outputs at the end of the step: the surface then, eta one step on (the inputs are of its start),
+        # written straight into the output views
+        h = self._last_step_s
+        real[self._wetted] = self.model.outputs_into(self.state, surface_z + h * surface_rate, self._fairleads_out,
+                                                     self._motions_out, self._points_out)
         # the points are for the master's next evaluation of the waves: lay them for then (interface docs);
-        # one step after the elevation input (lead 1) is the end of this step, as laid in ``out``
-        points = out.water_points_m if self._lead_steps == 1 else self.model.water_points_ahead(
-            self.state, surface_z, surface_rate, self._last_step_s, self._lead_steps)
-        for k, s in enumerate(self._points):
-            real[s] = points[:, k]
+        # one step after the elevation input (lead 1) is the end of this step, as laid by outputs_into
+        if self._lead_steps != 1:
+            self.model.water_points_ahead_into(self.state, surface_z, surface_rate, h, self._lead_steps,
+                                               self._points_out)
 
     def get_physics_state(self):
         return None if self.state is None else (self.state.copy(), self._last_step_s)
