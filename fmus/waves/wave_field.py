@@ -58,6 +58,7 @@ __all__ = ["BLOCK_ROWS", "WaveField", "WaveKinematics"]
 #: rows of the (9, n) block that :meth:`WaveField.evaluate_into` fills, in this order
 BLOCK_ROWS = ("elevation_m", "velocity_x_m_s", "velocity_y_m_s", "velocity_z_m_s", "acceleration_x_m_s2",
               "acceleration_y_m_s2", "acceleration_z_m_s2", "dynamic_pressure_Pa", "elevation_rate_m_s")
+_TWO_PI, _INV_TWO_PI = 2.0 * np.pi, 0.5 / np.pi
 # rows of the per-component table the kernel takes
 _K, _PHASE, _AMPLITUDE, _OMEGA, _W_VEL, _W_ACC, _W_PRESSURE, _EXP_2KH = range(8)
 
@@ -89,6 +90,23 @@ def _kinematic_sums(w_vel, w_acc, w_pressure, cos_t, sin_t, cosh_t, sinh_t):
     return uh, pd, ah, uz, az
 
 
+@njit(inline="always")
+def _reduced(x):
+    """x - 2 pi floor(x / 2 pi), in [0, 2 pi) up to rounding (about 1e-12 rad for the |x| < 3e4 rad of a 3 h
+    run, the size of the rounding of omega t itself); unlike fmod, it vectorises."""
+    return x - _TWO_PI * np.floor(x * _INV_TWO_PI)
+
+
+@njit(cache=True, fastmath={"contract"})
+def _origin_sum(table, t):
+    """sum a cos(phi - omega t) over the components of ``table`` (the kernel's) at time t (s): eta at
+    x = y = 0 before the ramp, m (compiled, with :func:`.vector_math.sincos`)."""
+    total = 0.0
+    for j in range(table.shape[1]):
+        total += table[_AMPLITUDE, j] * sincos(_reduced(table[_PHASE, j] - table[_OMEGA, j] * t))[1]
+    return total
+
+
 @njit(cache=True, fastmath={"contract"})
 def _kinematics_kernel(points, t, table, h, r, r_rate, headings, current_z, current_speed, out, wet):
     """The sums of the module docstring at n points (compiled), into ``out`` and ``wet``.
@@ -116,7 +134,7 @@ def _kinematics_kernel(points, t, table, h, r, r_rate, headings, current_z, curr
     cos_b, sin_b, cos_c, sin_c = headings[0], headings[1], headings[2], headings[3]
     time_phase = np.empty(m)
     for j in range(m):
-        time_phase[j] = (table[_PHASE, j] - omega[j] * t) % (2.0 * np.pi)
+        time_phase[j] = _reduced(table[_PHASE, j] - omega[j] * t)
     cos_t, sin_t = np.empty(m), np.empty(m)
     cosh_t, sinh_t = np.empty(m), np.empty(m)
     k_min = k.min() if m else 0.0
@@ -274,6 +292,8 @@ class WaveField:
 
     # ------------------------------------------------------------------ time and phase
     def _time(self, t_s) -> float:
+        if isinstance(t_s, float) and 0.0 <= t_s < math.inf:  # the every-step case: nothing to name
+            return float(t_s)
         t = _scalar("t_s", t_s, "s")
         check_range("t_s", t, 0.0, None, unit="s")
         return t
@@ -313,7 +333,7 @@ class WaveField:
     def elevation_at_origin(self, t_s) -> float:
         """Surface elevation eta(t, 0, 0) in m (the same sum as :meth:`elevation`, at x = y = 0)."""
         t = self._time(t_s)
-        return float(self._ramp_value(t) * (np.cos(self._phase - self._omega * t) @ self._amplitude))
+        return self._ramp_value(t) * _origin_sum(self._table, t)
 
     def elevation_history(self, t_s, x_m, y_m) -> np.ndarray:
         """Surface elevation in m at one point (x_m, y_m in m) for times t_s (s, >= 0, shape (T,)).
