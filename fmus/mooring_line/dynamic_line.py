@@ -175,8 +175,9 @@ class DynamicLine:
                                                        np.zeros_like(self._own_nodes))
         velocity = self._own_nodes[::-1][:k] if velocity_m_s is None else velocity_m_s
         acceleration = np.zeros((k, 3)) if acceleration_m_s2 is None else acceleration_m_s2
-        if not all(isinstance(v, np.ndarray) and v.dtype == np.float64 and v.shape == (k, 3)
-                   for v in (velocity, acceleration)):  # lists, integers or a wrong shape: check and convert
+        if not (isinstance(velocity, np.ndarray) and velocity.dtype == np.float64 and velocity.shape == (k, 3)
+                and isinstance(acceleration, np.ndarray) and acceleration.dtype == np.float64
+                and acceleration.shape == (k, 3)):  # lists, integers or a wrong shape: check and convert
             velocity = self._checked_water("water_velocity", velocity)
             acceleration = self._checked_water("water_acceleration", acceleration)
         if not _top_water_to_gauss(velocity, acceleration, self._own_nodes, GAUSS_XI, *self._top_water):

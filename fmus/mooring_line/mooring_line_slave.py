@@ -53,6 +53,9 @@ class MooringLine(TableSlave):
             arc = np.linspace(0.0, self.line.line_type.length_m, parameters["n_elements"] + 1)
             self._qs_arc_lengths = arc if self.node_outputs else arc[len(arc) - self.water_nodes:]
         self.use_water = self.dynamic and bool(parameters["use_water_inputs"]) and self.water_nodes > 0
+        if self.use_water:  # (water_nodes, 3) views of the input families (the wrapper never rebinds self.real)
+            k = self.water_nodes
+            self._water_views = (self.real[self._water_u].reshape(3, k).T, self.real[self._water_a].reshape(3, k).T)
         if self.dynamic and self.water_nodes:
             # where the water-node position outputs come from in the unknown vector: x of the top
             # water_nodes nodes (fairlead first), then y, then z, as the outputs are laid out
@@ -67,10 +70,7 @@ class MooringLine(TableSlave):
         if not self.dynamic:
             return
         real = self.real
-        water_u = water_a = None
-        if self.use_water:
-            water_u = real[self._water_u].reshape(3, self.water_nodes).T
-            water_a = real[self._water_a].reshape(3, self.water_nodes).T
+        water_u, water_a = self._water_views if self.use_water else (None, None)
         try:
             self.line.advance(step_s, real[self._fairlead], real[self._fairlead_velocity], water_u, water_a)
         except InputError as error:
@@ -80,7 +80,7 @@ class MooringLine(TableSlave):
         real = self.real
         if self.dynamic:
             integrator = self.line.integrator
-            fx, fy, fz, ax, ay, az, minimum = integrator.outputs  # forces on fairlead and anchor, min tension
+            fx, fy, fz, ax, ay, az, minimum = integrator.outputs.tolist()  # forces on fairlead and anchor, min tension
             real[self._forces] = (fx, fy, fz, math.sqrt(fx * fx + fy * fy + fz * fz), ax, ay, az,
                                   math.sqrt(ax * ax + ay * ay + az * az), minimum)
             self.other[self._slack] = bool(minimum <= 0.0)
