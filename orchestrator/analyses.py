@@ -21,8 +21,9 @@ Call order per macro step t_k -> t_{k+1} (groups, Gauss-Seidel): [hull or motion
 
 * hull <- lines: ``line{j}.fairlead_f{x,y,z} -> hull.fairlead{j}_f{x,y,z}`` (value: the forces at t_k);
   hull <- waves, point for point i = 1..P (P = 40 hull water points): ``velocity_{x,y,z}[i] ->
-  water_v{x,y,z}[i]``, ``acceleration_* -> water_a*``, ``dynamic_pressure[i] -> water_pressure[i]``,
-  ``elevation[i] -> water_elevation[i]``, ``elevation_rate[i] -> water_elevation_rate[i]`` (the
+  water_v{x,y,z}[i]``, ``acceleration_* -> water_a*``, and where the hull uses them
+  (:func:`moorcosim.fmus.hull.interface.water_points_used`) ``dynamic_pressure[1] -> water_pressure[1]``,
+  ``elevation[P] -> water_elevation[P]``, ``elevation_rate[P] -> water_elevation_rate[P]`` (the
   water at t_k at the hull's points of t_k).
 * lines <- hull (or motion): dynamic lines ``fairlead{j}_{x,y,z} -> fairlead_{x,y,z}`` *previous*
   (x_k) and *secant* into ``fairlead_v{x,y,z}`` ((x_{k+1} - x_k) / h), so each line moves on the chord
@@ -47,6 +48,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
+
+from moorcosim.fmus.hull.interface import water_points_used
 
 from .equilibrium import Equilibrium, hull_fmu_parameters, solve_equilibrium
 from .fmu_hosts import FmpyHost, FmuStepError
@@ -128,7 +131,8 @@ def connections(n_lines: int, strategy: Strategy, hull_points: int, line_nodes: 
     if strategy.hull:
         for i in range(1, hull_points + 1):
             out += [Connection("hull", f"water_point_{a}[{i}]", "waves", f"query_{a}[{i}]") for a in AXES]
-            out += [Connection("waves", f"{w}[{i}]", "hull", f"{t}[{i}]") for w, t in WAVES_TO_HULL]
+        for w, t in WAVES_TO_HULL:  # only the inputs the hull uses (the pressure at the keel, the surface at the top)
+            out += [Connection("waves", f"{w}[{i}]", "hull", f"{t}[{i}]") for i in water_points_used(t, hull_points)]
     return out
 
 

@@ -9,14 +9,14 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 
-def _save(fig, ax, path, xlabel: str, ylabel: str, title: str, legend: bool) -> Path:
-    """Label, grid, legend, save as PNG and close."""
+def _save(fig, ax, path, xlabel: str, ylabel: str, title: str, legend: bool, legend_loc: str = "best") -> Path:
+    """Label, grid, legend (at ``legend_loc``), save as PNG and close."""
     ax.set_xlabel(xlabel)
     ax.set_ylabel(ylabel)
     ax.set_title(title)
     ax.grid(True, alpha=0.3)
     if legend:
-        ax.legend()
+        ax.legend(loc=legend_loc)
     fig.tight_layout()
     fig.savefig(path, dpi=120)
     plt.close(fig)
@@ -28,7 +28,8 @@ def time_series(path: str | Path, time_s, series: dict[str, object], ylabel: str
     fig, ax = plt.subplots(figsize=(10, 3.6))
     for label, values in series.items():
         ax.plot(time_s, values, lw=0.6, label=label)
-    return _save(fig, ax, path, "time (s)", ylabel, title, legend=len(series) > 1)
+    # a fixed corner: "best" searches the overlap with every point (2 s for three 3-hour records)
+    return _save(fig, ax, path, "time (s)", ylabel, title, legend=len(series) > 1, legend_loc="upper right")
 
 
 def spectra(path: str | Path, curves: dict[str, tuple[object, object]], ylabel: str, title: str,

@@ -162,3 +162,23 @@ def test_slave_views_follow_the_values_and_the_saved_state(lead):
         assert slave.real[index("wetted_length")] == out.wetted_length_m
         np.testing.assert_array_equal(slave.real[slave.family("water_point_z")], points[:, 2])
         slave._set_fmu_state(saved)      # in place: the views made in __init__ see the restored values
+
+
+def test_the_hull_uses_only_the_water_inputs_that_water_points_used_names():
+    # the master connects only these (orchestrator.analyses): the others must have no effect
+    from moorcosim.fmus.hull.interface import water_points_used
+
+    model, _ = reference_hull()
+    w, f = water(5), forces(5)
+    rng = np.random.default_rng(9)
+    noisy = {}
+    for stem, field in (("water_pressure", "dynamic_pressure_Pa"), ("water_elevation", "elevation_m"),
+                        ("water_elevation_rate", "elevation_rate_m_s")):
+        values = getattr(w, field).copy()
+        unused = [i - 1 for i in range(1, N + 1) if i not in water_points_used(stem, N)]
+        assert len(unused) == N - 1
+        values[unused] = rng.normal(0.0, 5.0, N - 1) * (1e4 if stem == "water_pressure" else 1.0)
+        noisy[field] = values
+    changed = w._replace(**noisy)
+    np.testing.assert_array_equal(model.advance(STATE, 0.1, changed, f), model.advance(STATE, 0.1, w, f))
+    assert list(water_points_used("water_vx", N)) == list(range(1, N + 1))

@@ -63,6 +63,19 @@ WATER_FAMILIES = (
 )
 
 
+def water_points_used(stem: str, n_points: int) -> range:
+    """The water points i (1-based) at which Hull.fmu uses its input family ``stem``: velocity and
+    acceleration at every point (the Morison strips and the keel disc), the dynamic pressure only at
+    the keel centre (i = 1: the keel disc's Froude-Krylov force; the strips' comes from the
+    acceleration), the elevation and its rate only at the top strip (i = n_points: the surface at the
+    hull). The other inputs are read but have no effect; a master need not connect them."""
+    if stem == "water_pressure":
+        return range(1, 2)
+    if stem in ("water_elevation", "water_elevation_rate"):
+        return range(n_points, n_points + 1)
+    return range(1, n_points + 1)
+
+
 def hull_table(n_strips: int = DEFAULT_STRIPS) -> VariableTable:
     """The Hull.fmu interface with ``n_strips`` Morison strips (n_strips + 1 water points)."""
     if not isinstance(n_strips, int) or isinstance(n_strips, bool) or n_strips < 1:
@@ -110,8 +123,9 @@ def hull_table(n_strips: int = DEFAULT_STRIPS) -> VariableTable:
             inputs.append(real(f"fairlead{j}_f{axis}", "input", "N", f"force of line {j} on its fairlead, {axis}, "
                                "earth frame", 0.0))
     for stem, unit, text in WATER_FAMILIES:
-        where = (f" water point i (only i = {n_points}, the top strip, is used)"
-                 if stem.startswith("water_elevation") else ", at water point i")
+        where = (f" water point i (only i = {n_points}, the top strip, is used)" if stem.startswith("water_elevation")
+                 else ", at water point i (only i = 1, the keel centre, is used)" if stem == "water_pressure"
+                 else ", at water point i")
         inputs += real_family(stem, n_points, "input", unit, text + where)
     outputs = []
     for j in range(1, N_LINES + 1):
