@@ -16,6 +16,7 @@ from scipy.optimize import brentq
 
 from moorcosim.fmus.common.validation import InputError
 from moorcosim.fmus.mooring_line.catenary import (
+    CatenaryLine,
     MAX_MEAN_STRAIN,
     anchor_radius_for_pretension,
     solve_catenary,
@@ -468,3 +469,32 @@ def test_state_at_rejects_arc_lengths_outside_the_line():
     # tangents carry the stretch: |dr/ds| = 1 + T/EA
     _, tangent, tension = sol.profile(7)
     np.testing.assert_allclose(np.linalg.norm(tangent, axis=1), 1 + tension / GOOD["ea_N"], rtol=1e-12)
+
+
+@pytest.mark.parametrize("fairlead, ea, cb", [
+    ([1500.0, 300.0, 900.0], EA_REF, 0.0),     # grounded
+    ([1500.0, 300.0, 900.0], EA_REF, 0.4),     # grounded, friction
+    ([1700.0, -900.0, 1000.0], EA_REF, 0.0),   # suspended
+    ([300.0, 0.0, 500.0], 1e22, 0.0),          # slack
+    ([1e-9, 0.0, 1002.0], 1e8, 0.0),           # vertical (linearised)
+])
+def test_equilibrium_and_positions_are_the_solutions_in_every_regime(fairlead, ea, cb):
+    # the quasi-static FMU's every-step path (CatenaryLine.equilibrium, end_forces, positions_at) gives
+    # the numbers of the full solution, whose physics the tests above check
+    length = 1000.0 if ea != EA_REF else L_REF
+    w = 50.0 if ea != EA_REF else W_REF
+    line = CatenaryLine([0.0, 0.0, 0.0], length, ea, w, 0.0, cb)
+    eq = line.equilibrium(fairlead)
+    sol = solve_catenary([0.0, 0.0, 0.0], fairlead, length, ea, w, 0.0, cb)
+    assert eq.regime == sol.regime
+    fairlead_force, anchor_force = eq.end_forces(length, w)
+    np.testing.assert_array_equal(fairlead_force, sol.fairlead_force_N)
+    np.testing.assert_array_equal(anchor_force, sol.anchor_force_N)
+    s = np.linspace(0.0, length, 7)
+    np.testing.assert_array_equal(line.positions_at(eq, s), sol.state_at(s)[0])
+    # warm-started from a nearby equilibrium: the same solution to the closure tolerance
+    near = line.equilibrium(np.add(fairlead, [0.5, 0.0, 0.0]), (eq.h, eq.v))
+    cold = solve_catenary([0.0, 0.0, 0.0], np.add(fairlead, [0.5, 0.0, 0.0]), length, ea, w, 0.0, cb)
+    assert near.h == pytest.approx(cold.horizontal_tension_N, rel=1e-7, abs=1e-9 * w * length)
+    with pytest.raises(InputError, match="s_m"):
+        line.positions_at(eq, np.array([0.0, 2 * length]))

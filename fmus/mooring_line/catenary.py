@@ -64,6 +64,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from typing import NamedTuple
 
 import numpy as np
 from numba import njit
@@ -501,40 +502,96 @@ class CatenaryLine:
         return _solve(self.anchor_m, _as_point("fairlead_m", fairlead_m), self.length_m, self.ea_N,
                       self.wet_weight_N_m, self.seabed_z_m, self.friction_coefficient, guess)
 
+    def equilibrium(self, fairlead_m, guess_hv=None) -> Equilibrium:
+        """The :class:`Equilibrium` (the solution's scalars, no arrays built) for the fairlead at
+        ``fairlead_m`` (3,), m; ``guess_hv``: (H, V) in N to start Newton from, or None. The same
+        numbers as :meth:`solve`, for a caller that needs only the forces every time step."""
+        return _equilibrium(self.anchor_m, _as_point("fairlead_m", fairlead_m), self.length_m, self.ea_N,
+                            self.wet_weight_N_m, self.seabed_z_m, self.friction_coefficient, guess_hv)
+
+    def solution(self, eq: Equilibrium) -> CatenarySolution:
+        """The whole :class:`CatenarySolution` of an :meth:`equilibrium`."""
+        return _make(self.anchor_m, eq, self.length_m, self.ea_N, self.wet_weight_N_m, self.friction_coefficient)
+
+    def positions_at(self, eq: Equilibrium, s_m: np.ndarray) -> np.ndarray:
+        """Positions (n, 3), m, earth frame, at unstretched arc lengths ``s_m`` (n,) from the anchor (m, in
+        [0, L], a float array) of an :meth:`equilibrium`: those of :meth:`CatenarySolution.state_at`."""
+        if not (s_m.min() >= 0.0 and s_m.max() <= self.length_m):
+            check_range("s_m", s_m, 0.0, self.length_m, unit="m")
+        return _state_kernel(s_m, eq.h, eq.v, eq.lb, eq.touchdown_x, self.length_m, self.ea_N, self.wet_weight_N_m,
+                             self.friction_coefficient, eq.regime == REGIME_SLACK, self.anchor_m,
+                             np.array((eq.ex, eq.ey, 0.0)))[0]
+
+
+class Equilibrium(NamedTuple):
+    """The scalars of a solved line (what :func:`_equilibrium` finds), in SI units: the horizontal
+    direction e_h (ex, ey) from anchor to fairlead, the spans X, Z (m), H and V (N), the length on
+    the seabed L_B (m), the anchor's horizontal force H_A (N), the touchdown's distance from the
+    anchor along e_h (m), the regime, and the in-plane stiffness entries (k_hh, k_hz, k_zh, k_zz,
+    k_tt) of :attr:`CatenarySolution.stiffness_N_m` (N/m)."""
+
+    ex: float
+    ey: float
+    x_t: float
+    z_t: float
+    h: float
+    v: float
+    lb: float
+    h_anchor: float
+    touchdown_x: float
+    regime: str
+    stiffness_terms: tuple
+
+    def end_forces(self, length_m: float, wet_weight_N_m: float) -> tuple:
+        """(force of the line on the fairlead (3), on the anchor (3)), N, earth frame, as floats:
+        -H e_h - V e_z and H_A e_h + V_A e_z with V_A = max(V - w L, 0) (see :class:`CatenarySolution`)."""
+        h, v, h_a, ex, ey = self.h, self.v, self.h_anchor, self.ex, self.ey
+        v_a = max(v - wet_weight_N_m * length_m, 0.0)
+        return (-h * ex, -h * ey, -v), (h_a * ex, h_a * ey, v_a)
+
 
 def _solve(anchor, fairlead, length, ea, w, seabed, cb, guess) -> CatenarySolution:
     """:func:`solve_catenary` for validated constants and a finite fairlead (3,) array."""
+    hv = (guess.horizontal_tension_N, guess.vertical_force_N) if guess is not None else None
+    return _make(anchor, _equilibrium(anchor, fairlead, length, ea, w, seabed, cb, hv), length, ea, w, cb)
+
+
+def _equilibrium(anchor, fairlead, length, ea, w, seabed, cb, guess_hv) -> Equilibrium:
+    """The regime and the :class:`Equilibrium` of the line (module docstring); ``guess_hv``: (H, V)
+    of a nearby solution to start Newton from, or None."""
     z_t = float(fairlead[2]) - seabed
     if not z_t > 0.0:
         raise InputError("fairlead_z", float(fairlead[2]),
                          f"must be > seabed_z = {seabed:.6g} m (the fairlead must lie above the seabed and the anchor)",
                          "m")
-    dxy = fairlead[:2] - anchor[:2]
-    x_t = float(math.hypot(dxy[0], dxy[1]))
+    dx, dy = float(fairlead[0] - anchor[0]), float(fairlead[1] - anchor[1])
+    x_t = math.hypot(dx, dy)
     distance = math.hypot(x_t, z_t)
     if distance > (1.0 + MAX_MEAN_STRAIN) * length:
         raise InputError("anchor-to-fairlead distance", distance,
                          f"must be <= (1 + {MAX_MEAN_STRAIN:g}) x length_m = {(1.0 + MAX_MEAN_STRAIN) * length:.6g} m "
                          f"(length_m = {length:.6g} m): a line this short spans it only with a mean strain "
                          f"above {100 * MAX_MEAN_STRAIN:g} %", "m")
-    e_h = np.array([dxy[0] / x_t, dxy[1] / x_t, 0.0]) if x_t > 0.0 else np.array([1.0, 0.0, 0.0])
+    ex, ey = (dx / x_t, dy / x_t) if x_t > 0.0 else (1.0, 0.0)
 
     wl = w * length
     z_contact = length + wl * length / (2.0 * ea)    # Z at which a vertical line just lifts off
     if z_t < z_contact:
         l_hang = _hanging_length(z_t, ea, w)
         if x_t <= length - l_hang:
-            return _slack_solution(anchor, e_h, x_t, z_t, l_hang, length, ea, w, cb)
+            # H = 0: L_s hangs vertically, L - L_s lies slack on the seabed; dV/dZ = w / (1 + w L_s / EA)
+            return Equilibrium(ex, ey, x_t, z_t, 0.0, w * l_hang, length - l_hang, 0.0, x_t, REGIME_SLACK,
+                               (0.0, 0.0, 0.0, -w / (1.0 + w * l_hang / ea), 0.0))
     if z_t >= z_contact:
         v_anchor = 0.5 * wl + ea * (z_t - length) / length - wl     # of the vertical line
         # linearise in X only where it is accurate to O((H / V_A)^2): anchor well lifted
         if x_t == 0.0 or (x_t <= _VERTICAL_XTOL * length and v_anchor >= _VERTICAL_MIN_LIFT * wl):
-            return _vertical_solution(anchor, e_h, x_t, z_t, length, ea, w, cb)
+            return _vertical(ex, ey, x_t, z_t, length, ea, w)
 
     tol = _SPAN_RTOL * distance
     ok = False
-    if guess is not None and guess.horizontal_tension_N > 0.0 and guess.vertical_force_N > 0.0:
-        ok, h, v = _newton(x_t, z_t, length, ea, w, cb, guess.horizontal_tension_N, guess.vertical_force_N, tol)
+    if guess_hv is not None and guess_hv[0] > 0.0 and guess_hv[1] > 0.0:
+        ok, h, v = _newton(x_t, z_t, length, ea, w, cb, guess_hv[0], guess_hv[1], tol)
     if not ok:
         h0, v0 = _initial_guess(x_t, z_t, length, w)
         ok, h, v = _newton(x_t, z_t, length, ea, w, cb, h0, v0, tol)
@@ -547,21 +604,51 @@ def _solve(anchor, fairlead, length, ea, w, seabed, cb, guess) -> CatenarySoluti
         ok, h, v = _newton(x_t, z_t, length, ea, w, cb, h1, v1, tol)
         if not ok:
             h, v = h1, v1
-    return _general_solution(anchor, e_h, x_t, z_t, h, v, length, ea, w, cb)
+    _, _, j_xh, j_xv, j_zh, j_zv = _closure(h, v, length, ea, w, cb)
+    det = j_xh * j_zv - j_xv * j_zh  # k = -J^-1 = d(-H, -V)/d(X, Z)
+    terms = (-j_zv / det, j_xv / det, j_zh / det, -j_xh / det, -h / x_t)
+    if v >= wl:
+        return Equilibrium(ex, ey, x_t, z_t, h, v, 0.0, h, 0.0, REGIME_SUSPENDED, terms)
+    lb = length - v / w
+    if cb > 0.0 and h < cb * w * lb:
+        grounded_stretch = h * h / (2.0 * cb * w * ea)
+    else:
+        grounded_stretch = (h * lb - 0.5 * cb * w * lb * lb) / ea
+    return Equilibrium(ex, ey, x_t, z_t, h, v, lb, max(h - cb * w * lb, 0.0), lb + grounded_stretch,
+                       REGIME_GROUNDED, terms)
 
 
-def _make(anchor, e_h, x_t, z_t, h, v, lb, h_anchor, stiffness, regime, touchdown_x, length, ea, w, cb):
-    """The :class:`CatenarySolution` of a solved line. Its vectors are rows of one read-only block
-    (one allocation instead of six); ``stiffness`` (3, 3), made for it, is frozen in place."""
-    v_anchor = max(v - w * length, 0.0)
-    ex, ey = float(e_h[0]), float(e_h[1])
+def _vertical(ex, ey, x_t, z_t, length, ea, w) -> Equilibrium:
+    """Fully suspended line with the anchor (nearly) below the fairlead.
+
+    X = 0: H = 0 and Z = L + (V L - w L^2/2) / EA, so V = w L / 2 + EA (Z - L) / L. For
+    0 < X <= 1e-9 L the line is linearised in X: H = X / J_XH(H -> 0), with
+    J_XH(0) = ln(V / V_A) / w + L / EA (the limit of the suspended flexibility), an error O(X^2).
+    The horizontal stiffness is isotropic, -1/J_XH(0), and the vertical one -EA/L.
+    """
+    v = 0.5 * w * length + ea * (z_t - length) / length
+    v_anchor = v - w * length
+    if v_anchor > 0.0:
+        k_h = 1.0 / (math.log(v / v_anchor) / w + length / ea)
+    else:  # anchor just at lift-off: infinite horizontal flexibility
+        k_h = 0.0
+    h = k_h * x_t
+    return Equilibrium(ex, ey, x_t, z_t, h, v, 0.0, h, 0.0, REGIME_SUSPENDED, (-k_h, 0.0, 0.0, -ea / length, -k_h))
+
+
+def _make(anchor, eq: Equilibrium, length, ea, w, cb) -> CatenarySolution:
+    """The :class:`CatenarySolution` of an :class:`Equilibrium`. Its vectors are rows of one
+    read-only block (one allocation instead of six)."""
+    ex, ey, h, v, lb, h_anchor, touchdown_x = eq.ex, eq.ey, eq.h, eq.v, eq.lb, eq.h_anchor, eq.touchdown_x
+    fairlead_force, anchor_force = eq.end_forces(length, w)
+    v_anchor = anchor_force[2]
     friction = h - h_anchor
-    block = np.array(((-h * ex, -h * ey, -v),                       # fairlead force
-                      (h_anchor * ex, h_anchor * ey, v_anchor),     # anchor force
+    block = np.array((fairlead_force, anchor_force,
                       (-friction * ex, -friction * ey, w * lb),     # seabed force
                       (anchor[0] + touchdown_x * ex, anchor[1] + touchdown_x * ey, anchor[2]),  # touchdown
                       (ex, ey, 0.0)))                               # e_h
     block.setflags(write=False)
+    stiffness = _in_plane(block[4], *eq.stiffness_terms)
     stiffness.setflags(write=False)
     return CatenarySolution(
         fairlead_force_N=block[0],
@@ -574,9 +661,9 @@ def _make(anchor, e_h, x_t, z_t, h, v, lb, h_anchor, stiffness, regime, touchdow
         touchdown_m=block[3] if lb > 0.0 else None,
         length_on_seabed_m=float(lb),
         stiffness_N_m=stiffness,
-        regime=regime,
-        horizontal_span_m=float(x_t),
-        vertical_span_m=float(z_t),
+        regime=eq.regime,
+        horizontal_span_m=float(eq.x_t),
+        vertical_span_m=float(eq.z_t),
         _anchor_m=anchor if not anchor.flags.writeable else _frozen(anchor),
         _e_h=block[4],
         _length_m=length,
@@ -595,50 +682,6 @@ def _in_plane(e_h, k_hh, k_hz, k_zh, k_zz, k_tt):
     return np.array([[k_hh * cx * cx + k_tt * cy * cy, (k_hh - k_tt) * cx * cy, k_hz * cx],
                      [(k_hh - k_tt) * cx * cy, k_hh * cy * cy + k_tt * cx * cx, k_hz * cy],
                      [k_zh * cx, k_zh * cy, k_zz]])
-
-
-def _general_solution(anchor, e_h, x_t, z_t, h, v, length, ea, w, cb):
-    wl = w * length
-    _, _, j_xh, j_xv, j_zh, j_zv = _closure(h, v, length, ea, w, cb)
-    det = j_xh * j_zv - j_xv * j_zh  # k = -J^-1 = d(-H, -V)/d(X, Z)
-    stiffness = _in_plane(e_h, -j_zv / det, j_xv / det, j_zh / det, -j_xh / det, -h / x_t)
-    if v >= wl:
-        return _make(anchor, e_h, x_t, z_t, h, v, 0.0, h, stiffness, REGIME_SUSPENDED, 0.0, length, ea, w, cb)
-    lb = length - v / w
-    if cb > 0.0 and h < cb * w * lb:
-        grounded_stretch = h * h / (2.0 * cb * w * ea)
-    else:
-        grounded_stretch = (h * lb - 0.5 * cb * w * lb * lb) / ea
-    h_anchor = max(h - cb * w * lb, 0.0)
-    return _make(anchor, e_h, x_t, z_t, h, v, lb, h_anchor, stiffness, REGIME_GROUNDED,
-                 lb + grounded_stretch, length, ea, w, cb)
-
-
-def _slack_solution(anchor, e_h, x_t, z_t, l_hang, length, ea, w, cb):
-    """H = 0: L_s hangs vertically, L - L_s lies slack on the seabed; dV/dZ = w / (1 + w L_s / EA)."""
-    v = w * l_hang
-    stiffness = _in_plane(e_h, 0.0, 0.0, 0.0, -w / (1.0 + w * l_hang / ea), 0.0)
-    return _make(anchor, e_h, x_t, z_t, 0.0, v, length - l_hang, 0.0, stiffness, REGIME_SLACK,
-                 x_t, length, ea, w, cb)
-
-
-def _vertical_solution(anchor, e_h, x_t, z_t, length, ea, w, cb):
-    """Fully suspended line with the anchor (nearly) below the fairlead.
-
-    X = 0: H = 0 and Z = L + (V L - w L^2/2) / EA, so V = w L / 2 + EA (Z - L) / L. For
-    0 < X <= 1e-9 L the line is linearised in X: H = X / J_XH(H -> 0), with
-    J_XH(0) = ln(V / V_A) / w + L / EA (the limit of the suspended flexibility), an error O(X^2).
-    The horizontal stiffness is isotropic, -1/J_XH(0), and the vertical one -EA/L.
-    """
-    v = 0.5 * w * length + ea * (z_t - length) / length
-    v_anchor = v - w * length
-    if v_anchor > 0.0:
-        k_h = 1.0 / (math.log(v / v_anchor) / w + length / ea)
-    else:  # anchor just at lift-off: infinite horizontal flexibility
-        k_h = 0.0
-    h = k_h * x_t
-    stiffness = _in_plane(e_h, -k_h, 0.0, 0.0, -ea / length, -k_h)
-    return _make(anchor, e_h, x_t, z_t, h, v, 0.0, h, stiffness, REGIME_SUSPENDED, 0.0, length, ea, w, cb)
 
 
 # ----------------------------------------------------------------------------------------------

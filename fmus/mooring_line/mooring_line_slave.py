@@ -52,6 +52,7 @@ class MooringLine(TableSlave):
             # node outputs: the element ends of an n_elements line (water nodes: its top ones)
             arc = np.linspace(0.0, self.line.line_type.length_m, parameters["n_elements"] + 1)
             self._qs_arc_lengths = arc if self.node_outputs else arc[len(arc) - self.water_nodes:]
+            self._length_m = self.line.line_type.length_m
         self.use_water = self.dynamic and bool(parameters["use_water_inputs"]) and self.water_nodes > 0
         if self.use_water:  # (water_nodes, 3) views of the input families (the wrapper never rebinds self.real)
             k = self.water_nodes
@@ -93,19 +94,17 @@ class MooringLine(TableSlave):
             return
         # quasi-static: the catenary at the fairlead position now
         try:
-            solution = self.line.solve(real[self._fairlead])
+            eq = self.line.equilibrium(real[self._fairlead])
         except InputError as error:
             raise fmu_error(error) from None
         # a catenary's tension is least at the anchor: it grows with V(s) along the suspended part
         # and falls towards the anchor (friction) along the grounded part
-        minimum = solution.anchor_tension_N
-        f0 = self._forces.start
-        real[f0:f0 + 3] = solution.fairlead_force_N
-        real[f0 + 4:f0 + 7] = solution.anchor_force_N
-        real[f0 + 3], real[f0 + 7], real[f0 + 8] = solution.fairlead_tension_N, minimum, minimum
+        fairlead, anchor = eq.end_forces(self._length_m, self.line.wet_weight_N_m)
+        minimum = math.hypot(eq.h_anchor, anchor[2])  # the anchor tension
+        real[self._forces] = (*fairlead, math.hypot(eq.h, eq.v), *anchor, minimum, minimum)
         self.other[self._slack] = bool(minimum <= 0.0)
         if self.water_nodes or self.node_outputs:
-            nodes = solution.state_at(self._qs_arc_lengths)[0]
+            nodes = self.line.node_positions(eq, self._qs_arc_lengths)
         if self.water_nodes:  # fairlead first: x of each, then y, then z
             real[self._water_target] = nodes[::-1][: self.water_nodes].T.ravel()
         if self.node_outputs:
