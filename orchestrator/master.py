@@ -142,9 +142,10 @@ class Master:
             gather = np.array([offsets[sources.index(c.source)] + self._read_index[c.source][c.source_variable]
                                for c in conns], dtype=np.intp)
             modes = np.array([MODES.index(c.mode) for c in conns])
-            previous, secant = np.flatnonzero(modes == 1), np.flatnonzero(modes == 2)
+            previous, secant = _as_slice(np.flatnonzero(modes == 1)), _as_slice(np.flatnonzero(modes == 2))
+            lagged = any(c.mode != "value" for c in conns)
             writes[target] = (self.simulators[target].real_references([c.target_variable for c in conns]), sources,
-                              gather, (previous, secant) if previous.size or secant.size else None)
+                              _as_slice(gather), (previous, secant) if lagged else None)
         self._writes = writes
         self._ready = True
         self._outputs: dict[str, np.ndarray] = {}
@@ -171,7 +172,12 @@ class Master:
             return
         refs, sources, gather, lagged = plan
         reads = [self._read(source) for source in sources]
-        current = (reads[0] if len(reads) == 1 else np.concatenate(reads))[gather]  # a new array
+        if len(reads) == 1:
+            current = reads[0][gather]
+            if isinstance(gather, slice):
+                current = current.copy()  # kept as the previous values: not a view of a simulator's read
+        else:
+            current = np.concatenate(reads)[gather]
         values = current
         if lagged is not None:  # some connections deliver the previous value or the secant
             previous_at, secant_at = lagged
@@ -217,6 +223,13 @@ class Master:
     def terminate(self) -> None:
         for simulator in self.simulators.values():
             simulator.close()
+
+
+def _as_slice(indices: np.ndarray):
+    """``indices`` as a slice when they are consecutive (numpy copies a slice faster than it gathers)."""
+    if indices.size and np.array_equal(indices, np.arange(indices[0], indices[0] + indices.size)):
+        return slice(int(indices[0]), int(indices[0]) + indices.size)
+    return indices
 
 
 def _per_second(unit: str) -> str:
