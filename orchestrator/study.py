@@ -14,10 +14,10 @@ duration_s.
 Then, from the files: ``runs.csv`` (per run: completed or where it stopped, and the wall time
 per macro step in each FMU), ``statistics.csv`` (columns ``case, analysis, quantity, unit, mean,
 std_wf, std_lf, std_total, max, min``; surge in m, line-1 tension in kN), ``statistics.md`` (the
-same as Markdown tables, one per case, with the window and any note), the PNG figures (per case:
-time series of surge and of line-1 tension with the analyses overlaid, and their spectra, Welch,
-in rad/s, over the record after the ramp) and, for ``paper``, the static curves in
-``out/static/``.
+same as Markdown tables, one per case, with the window and any note), the PNG figures (per case,
+drawn by the worker that ran it: time series of surge and of line-1 tension with the analyses
+overlaid, and their spectra, Welch, in rad/s, over the record after the ramp) and, for ``paper``,
+the static curves in ``out/static/``.
 
 Progress: one tqdm bar per run on stderr when it is a terminal. Ctrl-C (or a failed FMU step):
 each run stops, keeps the samples it has in its file (``completed = False``, ``stopped_at_s``),
@@ -189,6 +189,12 @@ def _run_case(system_path, case, analyses, out, duration_s, position, progress, 
         if sigint["received"]:
             stopped.append(f"{case}: stopped by Ctrl-C after {analysis} (complete)")
             break
+    # this case's figures, from what its files hold (the workers draw their cases in parallel)
+    stored = [res.read_results(p) for p in map(Path, files) if p.exists()]
+    stored = [s for s in stored if s.time_s.size]
+    if stored:
+        with _sigint_deferred():
+            files += [str(p) for p in write_figures(out, stored)]
     return files, stopped
 
 
@@ -256,8 +262,7 @@ def _study(system_path, cases, analyses, out, duration_s, workers, progress=None
     stored = [res.read_results(p) for p in summary.files if p.suffix == ".h5" and p.exists()]
     stored = [s for s in stored if s.time_s.size]
     if stored:
-        summary.files += write_statistics(out, stored)
-        summary.files += write_figures(out, stored)
+        summary.files += write_statistics(out, stored)  # (each case's figures come from its worker)
     return summary
 
 
