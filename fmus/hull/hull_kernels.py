@@ -293,19 +293,14 @@ def inputs_finite(forces, velocity, acceleration, pressure, elevation, elevation
 
 
 @njit(cache=True)
-def advance_held(y, duration_s, n_steps, body, forces, velocity, acceleration, pressure, elevation, elevation_rate):
-    """:func:`advance_rk4` from the raw held inputs; returns (status, state).
+def hold_inputs(body, forces, velocity, acceleration):
+    """The held arguments of :func:`state_derivative` from the raw inputs: (strip velocities (n, 3),
+    sum_i a_i, sum_i unit_i a_i (the inertia term is linear in the held strip accelerations a_i),
+    keel velocity, keel acceleration, sum_j F_j + weight (N), C = sum_j b_j F_j^T (N m)).
 
     body: packed constants (module docstring); forces (k, 3) N on the fairleads; velocity,
-    acceleration (n + 1, 3) m/s, m/s2 and pressure (n + 1,) Pa at the water points (0 the keel
-    centre, then the strips); elevation (n + 1,) m, its last the surface at the hull; elevation_rate
-    (n + 1,) m/s, its last the surface's rate, or empty (the surface held still). Every input is
-    checked finite first (else BAD_INPUT), and the result (else NON_FINITE). The held values are
-    those of ``HullModel._held``: sum_i a_i, sum_i unit_i a_i, sum_j F_j + weight and
-    C = sum_j b_j F_j^T (:func:`state_derivative`).
+    acceleration (n + 1, 3) m/s, m/s2 at the water points (0 the keel centre, then the strips).
     """
-    if not inputs_finite(forces, velocity, acceleration, pressure, elevation, elevation_rate):
-        return BAD_INPUT, y.copy()
     n, k = velocity.shape[0] - 1, forces.shape[0]
     unit = body[B_UNIT:B_UNIT + n]
     fairleads = body[B_UNIT + n:B_UNIT + n + 3 * k].reshape((k, 3))
@@ -325,9 +320,25 @@ def advance_held(y, duration_s, n_steps, body, forces, velocity, acceleration, p
             for r in range(3):
                 held_c[r, c] += fairleads[j, r] * forces[j, c]
         held_force[c] = total + body[B_WEIGHT + c]
+    return strip_u, a_sum, a_unit_sum, keel_u, keel_a, held_force, held_c
+
+
+@njit(cache=True)
+def advance_held(y, duration_s, n_steps, body, forces, velocity, acceleration, pressure, elevation, elevation_rate):
+    """:func:`advance_rk4` from the raw held inputs (:func:`hold_inputs`); returns (status, state).
+
+    body, forces, velocity, acceleration: as :func:`hold_inputs` takes them; pressure (n + 1,) Pa at
+    the water points (the keel centre's is used); elevation (n + 1,) m, its last the surface at the
+    hull; elevation_rate (n + 1,) m/s, its last the surface's rate, or empty (the surface held
+    still). Every input is checked finite first (else BAD_INPUT), and the result (else NON_FINITE).
+    """
+    if not inputs_finite(forces, velocity, acceleration, pressure, elevation, elevation_rate):
+        return BAD_INPUT, y.copy()
+    n = velocity.shape[0] - 1
+    strip_u, a_sum, a_unit_sum, keel_u, keel_a, held_force, held_c = hold_inputs(body, forces, velocity, acceleration)
     rate = elevation_rate[n] if elevation_rate.shape[0] > 0 else 0.0
-    status, out = advance_rk4(y, duration_s, n_steps, rate, body[:N_HYDRO_PARAMETERS], unit, strip_u, a_sum,
-                              a_unit_sum, keel_u, keel_a, pressure[0], elevation[n], body[B_MASS],
+    status, out = advance_rk4(y, duration_s, n_steps, rate, body[:N_HYDRO_PARAMETERS], body[B_UNIT:B_UNIT + n],
+                              strip_u, a_sum, a_unit_sum, keel_u, keel_a, pressure[0], elevation[n], body[B_MASS],
                               body[B_INERTIA:B_INERTIA + 3], body[B_SEABED], held_force, held_c)
     if status == OK and not _finite_1d(out):
         return NON_FINITE, out

@@ -265,13 +265,14 @@ class HullModel:
 
     def _held(self, water: WaterKinematics, forces: np.ndarray) -> tuple:
         """The arguments of :func:`.hull_kernels.state_derivative` after the state, for inputs held at
-        these values: the water (:meth:`.morison_strips.MorisonHull.hold`), mass, inertia, seabed, the
-        sum of the fairlead forces plus the weight (N) and C = sum_j b_j F_j^T (N m)."""
-        held = self.hydro.hold(water.velocity_m_s[1:], water.acceleration_m_s2[1:], water.velocity_m_s[0],
-                               water.acceleration_m_s2[0], water.dynamic_pressure_Pa[0], water.elevation_m[-1])
-        total = forces.sum(axis=0) + self._weight
-        return (self.hydro.kernel_parameters, self.hydro._unit, *held, self._mass, self._inertia_body,
-                -self.depth_m, total, self._fairleads_body.T @ forces)
+        these values (:func:`.hull_kernels.hold_inputs`), with the keel pressure, the surface at the
+        hull, mass, inertia and seabed."""
+        strip_u, a_sum, a_unit_sum, keel_u, keel_a, total, c = kernels.hold_inputs(
+            self._body, forces, np.asarray(water.velocity_m_s, dtype=float), np.asarray(water.acceleration_m_s2,
+                                                                                        dtype=float))
+        return (self.hydro.kernel_parameters, self.hydro._unit, strip_u, a_sum, a_unit_sum, keel_u, keel_a,
+                float(water.dynamic_pressure_Pa[0]), float(water.elevation_m[-1]), self._mass, self._inertia_body,
+                -self.depth_m, total, c)
 
     def _raise_state_error(self, state, surface_z: float) -> None:
         """The HullStateError of a state the kernels refused (their status names no numbers)."""
