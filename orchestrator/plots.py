@@ -23,13 +23,31 @@ def _save(fig, ax, path, xlabel: str, ylabel: str, title: str, legend: bool, leg
     return Path(path)
 
 
-def time_series(path: str | Path, time_s, series: dict[str, object], ylabel: str, title: str) -> Path:
-    """One panel of one or more time series (label -> values) against time in s."""
-    fig, ax = plt.subplots(figsize=(10, 3.6))
+def time_series(path: str | Path, time_s, series: dict[str, object], ylabel: str, title: str,
+                window_s: tuple[float, float] | None = None) -> Path:
+    """One panel of one or more time series (label -> values) against time in s; with ``window_s``
+    (t0, t1) in s, a second panel below shows that stretch of the record, so that the waves can be seen."""
+    if window_s is None:
+        fig, ax = plt.subplots(figsize=(10, 3.6))
+        axes = [ax]
+    else:
+        fig, axes = plt.subplots(2, 1, figsize=(10, 6.4))
     for label, values in series.items():
-        ax.plot(time_s, values, lw=0.6, label=label)
+        axes[0].plot(time_s, values, lw=0.6, label=label)
+    if window_s is not None:
+        import numpy as np
+
+        t = np.asarray(time_s)
+        inside = (t >= window_s[0]) & (t <= window_s[1])
+        for label, values in series.items():
+            axes[1].plot(t[inside], np.asarray(values)[inside], lw=1.0, label=label)
+        axes[1].set_xlabel("time (s)")
+        axes[1].set_ylabel(ylabel)
+        axes[1].set_title(f"{window_s[0]:.0f} to {window_s[1]:.0f} s", fontsize="medium")
+        axes[1].grid(True, alpha=0.3)
+        axes[0].axvspan(*window_s, color="0.85", zorder=0)
     # a fixed corner: "best" searches the overlap with every point (2 s for three 3-hour records)
-    return _save(fig, ax, path, "time (s)", ylabel, title, legend=len(series) > 1, legend_loc="upper right")
+    return _save(fig, axes[0], path, "time (s)", ylabel, title, legend=len(series) > 1, legend_loc="upper right")
 
 
 def spectra(path: str | Path, curves: dict[str, tuple[object, object]], ylabel: str, title: str,

@@ -16,7 +16,8 @@ per macro step in each FMU), ``statistics.csv`` (columns ``case, analysis, quant
 std_wf, std_lf, std_total, max, min``; surge in m, line-1 tension in kN), ``statistics.md`` (the
 same as Markdown tables, one per case, with the window and any note), the PNG figures (per case,
 drawn by the worker that ran it: time series of surge and of line-1 tension with the analyses
-overlaid, and their spectra, Welch, in rad/s, over the record after the ramp) and, for ``paper``,
+overlaid, the whole record and the 300 s around the last analysis' largest excursion, and their
+spectra, Welch, in rad/s, over the record after the ramp) and, for ``paper``,
 the static curves in ``out/static/``.
 
 Progress: one tqdm bar per run on stderr when it is a terminal. Ctrl-C (or a failed FMU step):
@@ -399,6 +400,19 @@ def _welch_rad_s(x: np.ndarray, dt_s: float):
     return 2 * math.pi * f_hz, s_hz / (2 * math.pi)
 
 
+def _window(t: np.ndarray, series: dict, runs, length_s: float = 300.0):
+    """A ``length_s`` stretch (t0, t1) in s of the record around the largest excursion from the mean,
+    after the ramp, of the last analysis drawn (the coupled one in a study), or None if too short."""
+    ramp = max(s.ramp_s for s in runs)
+    x = list(series.values())[-1]
+    after = (t >= ramp) & np.isfinite(x)
+    if t.size < 2 or t[-1] - ramp < 2 * length_s or not after.any():
+        return None
+    k = np.flatnonzero(after)[np.argmax(np.abs(x[after] - np.mean(x[after])))]
+    t0 = min(max(t[k] - length_s / 2, ramp), t[-1] - length_s)
+    return float(t0), float(t0 + length_s)
+
+
 def write_figures(out, stored) -> list[Path]:
     """Per case: time series of surge and line-1 tension (analyses overlaid) and their spectra."""
     from . import plots
@@ -416,7 +430,7 @@ def write_figures(out, stored) -> list[Path]:
                 x[:s.time_s.size] = res.quantity(s, quantity)
                 series[s.analysis] = x
             paths.append(plots.time_series(out / f"{quantity}_{case}.png", t, series, f"{description} ({unit})",
-                                           f"{description}, case {case}"))
+                                           f"{description}, case {case}", window_s=_window(t, series, runs)))
             curves = {}
             for s in runs:
                 window = s.time_s >= s.ramp_s - 1e-9
