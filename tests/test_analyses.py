@@ -125,15 +125,17 @@ def test_decoupled_tensions_equal_the_standalone_driver_for_the_same_motion(fmu_
     assert np.ptp(r.fairlead_tension_N[:, 0]) > 1e5             # the imposed motion loads the line
 
 
-def test_halving_the_macro_step_changes_the_coupled_run_little_and_at_first_order(fmu_dir):
-    """Gauss-Seidel with inputs held over the step is first order in h: the hull sees the lines'
-    forces and the water of t_k for the whole step. So the 0.1 s - 0.05 s difference estimates the
-    error at 0.1 s, and halves again from 0.05 s to 0.025 s. Tolerances: surge 0.1 m (5 % of its
-    ~1.8 m range in 20 s; 0.045 m found), line-1 tension 15 kN (3 % of its ~550 kN range; 7 kN found)."""
+def test_halving_the_macro_step_changes_the_coupled_run_little_and_at_least_at_first_order(fmu_dir):
+    """Gauss-Seidel with the lines' forces held over the step is first order in h (the water at the
+    hull moves on its tangent, which removed the largest first-order term: the surge difference
+    between 0.1 and 0.05 s fell from 0.045 m to 0.0008 m). So the 0.1 s - 0.05 s difference
+    bounds the error at 0.1 s, and falls at least by half from 0.05 s to 0.025 s (by 3.2 found).
+    Tolerances: surge 0.01 m (0.5 % of its ~1.9 m range in 20 s), line-1 tension 10 kN (2 % of its
+    ~550 kN range; 3.1 kN found)."""
     runs = [run_analysis(with_macro_step(SHORT, h), "waves", "coupled", DURATION_S, fmu_dir) for h in (0.1, 0.05, 0.025)]
     surge = [r.surge_m[::2 ** i] for i, r in enumerate(runs)]
     tension = [r.fairlead_tension_N[::2 ** i, 0] for i, r in enumerate(runs)]
     coarse, fine = np.max(np.abs(surge[0] - surge[1])), np.max(np.abs(surge[1] - surge[2]))
-    assert coarse < 0.1
-    assert np.max(np.abs(tension[0] - tension[1])) < 15e3
-    assert 1.6 < coarse / fine < 2.4
+    assert coarse < 0.01
+    assert np.max(np.abs(tension[0] - tension[1])) < 10e3
+    assert coarse / fine > 1.6

@@ -9,6 +9,7 @@ import pytest
 from moorcosim.fmus.common.validation import InputError
 from moorcosim.fmus.hull import WaterKinematics
 from moorcosim.fmus.hull import hull_kernels as kernels
+from moorcosim.fmus.hull.hull_model import tangent_rates
 from moorcosim.fmus.hull.hull_slave import Hull
 from moorcosim.fmus.hull.interface import DEFAULT_STRIPS, reference_hull
 from moorcosim.fmus.hull.morison_strips import HullStateError
@@ -32,7 +33,9 @@ def plain_advance(model, state, duration, w, f):
     """The state after duration with the unpacked kernel (the arguments built by HullModel._held)."""
     n = max(1, int(math.ceil(duration / model.max_step_s - 1e-9)))
     rate = 0.0 if w.elevation_rate_m_s is None else float(w.elevation_rate_m_s[-1])
-    status, y = kernels.advance_rk4(state, duration, n, rate, *model._held(w, np.asarray(f, dtype=float)))
+    held = model._held(w, np.asarray(f, dtype=float))
+    still = (np.zeros((N - 1, 3)), np.zeros(3), np.zeros(3), np.zeros(3), np.zeros(3), 0.0)  # the water held
+    status, y = kernels.advance_rk4(state, duration, n, rate, *held, *still)
     assert status == kernels.OK
     return y
 
@@ -41,6 +44,7 @@ def plain_advance(model, state, duration, w, f):
 def test_advance_equals_the_unpacked_kernel(seed, rate, duration):
     model, _ = reference_hull()
     w, f = water(seed, rate), forces(seed)
+    # (the water held, no water_rates: advance_rk4's rates all zero)
     np.testing.assert_allclose(model.advance(STATE, duration, w, f), plain_advance(model, STATE, duration, w, f),
                                rtol=1e-13, atol=1e-15)
     # F-ordered (transposed) views and lists, as the slave and a user may pass them
@@ -150,7 +154,7 @@ def test_slave_views_follow_the_values_and_the_saved_state(lead):
     saved = slave._get_fmu_state()
     for _ in range(2):
         assert slave.do_step(0.0, 0.1)
-        expected_state = model.advance(state, 0.1, w, f)
+        expected_state = model.advance(state, 0.1, w, f, tangent_rates(w, None, 0.0))  # the first step's rates
         np.testing.assert_array_equal(slave.state, expected_state)
         surface = w.elevation_m[-1] + 0.1 * w.elevation_rate_m_s[-1]
         out = model.outputs(expected_state, surface)
@@ -182,3 +186,21 @@ def test_the_hull_uses_only_the_water_inputs_that_water_points_used_names():
     changed = w._replace(**noisy)
     np.testing.assert_array_equal(model.advance(STATE, 0.1, changed, f), model.advance(STATE, 0.1, w, f))
     assert list(water_points_used("water_vx", N)) == list(range(1, N + 1))
+
+
+def test_tangent_rates_are_the_acceleration_and_the_backward_differences():
+    w, previous = water(3), water(4)
+    held = tangent_rates(w, None, 0.1)
+    np.testing.assert_array_equal(held.velocity_m_s2, w.acceleration_m_s2)   # d(u)/dt: the local acceleration
+    assert held.acceleration_m_s3.size == 0 and held.dynamic_pressure_Pa_s.size == 0
+    rates = tangent_rates(w, (previous.acceleration_m_s2, previous.dynamic_pressure_Pa), 0.1)
+    np.testing.assert_allclose(rates.acceleration_m_s3, (w.acceleration_m_s2 - previous.acceleration_m_s2) / 0.1)
+    np.testing.assert_allclose(rates.dynamic_pressure_Pa_s, (w.dynamic_pressure_Pa - previous.dynamic_pressure_Pa) / 0.1)
+    # water that changes linearly in time: on its tangent the step sees it exactly as if given continuously;
+    # held, the step differs (the difference is what tests/test_wave_drift.py measures as a mean force)
+    model, _ = reference_hull()
+    moving = model.advance(STATE, 0.1, w, forces(3), rates)
+    assert not np.array_equal(moving, model.advance(STATE, 0.1, w, forces(3)))
+    with pytest.raises(InputError, match="water_rates.acceleration_m_s3"):
+        bad = rates._replace(acceleration_m_s3=np.full_like(rates.acceleration_m_s3, np.nan))
+        model.advance(STATE, 0.1, w, forces(3), bad)

@@ -4,6 +4,7 @@ import numpy as np
 import pytest
 
 from moorcosim.fmus.hull import WaterKinematics, free_floating_draft_m
+from moorcosim.fmus.hull.hull_model import tangent_rates
 from moorcosim.fmus.hull.interface import DEFAULT_STRIPS, MOTIONS, WATER_FAMILIES, RATE_NAMES, reference_hull
 from moorcosim.orchestrator.fmu_hosts import FmpyHost, FmuStepError
 from fmu_checks import bad_parameters_are_discarded
@@ -53,14 +54,15 @@ def test_fmpy_equals_library_and_rolls_back(fmu_dir):
     try:
         expected = library_outputs(model, state, 0.0)
         np.testing.assert_allclose(host.get_real_vr(vout), expected, rtol=1e-13, atol=1e-12)
-        saved = None
+        saved, previous = None, None  # previous: the water inputs of the step before (tangent_rates)
         for k in range(60):
             forces, water, vector, rate = inputs_at(k * STEP_S, expected)
             host.set_real_vr(vin, np.concatenate([forces.ravel(), vector]))
             if k == 40:
-                saved, saved_state, saved_outputs = host.fmu.getFMUstate(), state.copy(), expected
+                saved, saved_state, saved_outputs, saved_previous = host.fmu.getFMUstate(), state.copy(), expected, previous
             host.step(STEP_S)
-            state = model.advance(state, STEP_S, water, forces)
+            state = model.advance(state, STEP_S, water, forces, tangent_rates(water, previous, STEP_S))
+            previous = (water.acceleration_m_s2, water.dynamic_pressure_Pa)
             # the water points are laid for the surface one step on: eta + h d(eta)/dt
             expected = library_outputs(model, state, water.elevation_m[-1] + STEP_S * rate)
             np.testing.assert_allclose(host.get_real_vr(vout), expected, rtol=1e-12, atol=1e-9)
@@ -71,7 +73,8 @@ def test_fmpy_equals_library_and_rolls_back(fmu_dir):
         forces, water, vector, rate = inputs_at(40 * STEP_S, saved_outputs)
         host.set_real_vr(vin, np.concatenate([forces.ravel(), vector]))
         host.step(STEP_S)
-        again = library_outputs(model, model.advance(saved_state, STEP_S, water, forces),
+        again = library_outputs(model, model.advance(saved_state, STEP_S, water, forces,
+                                                     tangent_rates(water, saved_previous, STEP_S)),
                                 water.elevation_m[-1] + STEP_S * rate)
         np.testing.assert_allclose(host.get_real_vr(vout), again, rtol=1e-12, atol=1e-9)
         host.fmu.freeFMUstate(saved)

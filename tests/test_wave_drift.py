@@ -3,14 +3,16 @@
 The hull (Hull.fmu) in the reference sea (Waves.fmu) with a 50 s ramp, held by linear springs at
 its fairleads (a stand-in for the lines: the equilibrium line forces plus a horizontal stiffness
 of 0.5 MN/m per fairlead, surge period about 100 s), run by the master at h = 0.1 s and 0.05 s.
-The mean horizontal force is K times the mean surge over the record after 150 s. A lag of the
-water points behind the surface (laid for the elevation of the step before) gave a spurious
-up-wave mean force proportional to h; with the points laid for eta + h d(eta)/dt and the surface
-moving on its tangent within a step, the two steps agree to a small fraction of the mean force.
+The mean horizontal force is K times the mean surge over the record after 150 s. Two lags of the
+water within a step each gave a spurious mean force proportional to h: the water points laid for
+the elevation of the step before, and the water kinematics held still over the step while the
+wetted length follows eta (the strip inertia force at the surface is in phase with d(a)/dt).
 
 Measured (mean force in MN at h = 0.1, 0.05, 0.025 s): points laid for the elevation of the step
-before -0.681, -0.320, -0.139 (first order in h, towards about +0.04); as built -0.059, -0.007,
-+0.017. The test allows 0.1 MN between h = 0.1 and 0.05 s (before: 0.36 MN).
+before -0.681, -0.320, -0.139 (first order in h); points laid for eta + h d(eta)/dt, water held
+-0.059, -0.007, +0.017 (first order, towards about +0.042); and, as built, the water also on its
+tangent (hull_model.tangent_rates) +0.0366, +0.0405, +0.0415 (second order: the differences fall
+from 0.0039 to 0.0010). The test allows 0.01 MN between h = 0.1 and 0.05 s (water held: 0.051).
 """
 from pathlib import Path
 
@@ -93,4 +95,4 @@ def mean_force_MN(fmu_dir, macro_step_s):
 def test_the_mean_wave_force_does_not_depend_on_the_macro_step(fmu_dir):
     coarse, fine = mean_force_MN(fmu_dir, 0.1), mean_force_MN(fmu_dir, 0.05)
     print(f"mean horizontal force: {coarse:.4f} MN at h = 0.1 s, {fine:.4f} MN at 0.05 s")
-    assert abs(coarse - fine) < 0.1
+    assert abs(coarse - fine) < 0.01

@@ -233,34 +233,44 @@ def state_derivative(y, hydro, unit, strip_u, a_sum, a_unit_sum, keel_u, keel_a,
 
 
 @njit(cache=True)
+def _moved(held, rate, tau):
+    """held + tau rate (arrays of one shape): a held water input moved on its tangent to tau (s)."""
+    return held + tau * rate
+
+
+@njit(cache=True)
 def advance_rk4(y, duration_s, n_steps, surface_rate, hydro, unit, strip_u, a_sum, a_unit_sum, keel_u, keel_a,
-                keel_p, surface_z, mass, inertia_body, seabed_z, held_force, held_c):
-    """The state after duration_s (s) in n_steps classical fourth-order Runge-Kutta steps with every
-    input held but the surface, which moves on its tangent, surface_z + surface_rate t (m, m/s), so
-    the wetted length follows eta within the step; returns (status, state): on a failure the status
+                keel_p, surface_z, mass, inertia_body, seabed_z, held_force, held_c, strip_u_rate, a_sum_rate,
+                a_unit_sum_rate, keel_u_rate, keel_a_rate, keel_p_rate):
+    """The state after duration_s (s) in n_steps classical fourth-order Runge-Kutta steps with the
+    forces held and the water moving on its tangent from its values at the start: the surface
+    surface_z + surface_rate t (m, m/s), so the wetted length follows eta within the step, and
+    likewise the strip velocities (rates strip_u_rate (n, 3), m/s2), the sums of the strip
+    accelerations (a_sum_rate, a_unit_sum_rate (3,), m/s3) and the keel's velocity, acceleration
+    and pressure (all rates 0: the water held). Returns (status, state): on a failure the status
     and the stage state where it failed."""
     h = duration_s / n_steps
-    water = (hydro, unit, strip_u, a_sum, a_unit_sum, keel_u, keel_a, keel_p)
     body = (mass, inertia_body, seabed_z, held_force, held_c)
     k1, k2, k3, k4 = np.empty(12), np.empty(12), np.empty(12), np.empty(12)
     y = y.copy()
     for i in range(n_steps):
-        eta0 = surface_z + surface_rate * (i * h)
-        status = state_derivative(y, *water, eta0, *body, k1)
-        if status != OK:
-            return status, y
-        ys = y + (0.5 * h) * k1
-        status = state_derivative(ys, *water, eta0 + 0.5 * h * surface_rate, *body, k2)
-        if status != OK:
-            return status, ys
-        ys = y + (0.5 * h) * k2
-        status = state_derivative(ys, *water, eta0 + 0.5 * h * surface_rate, *body, k3)
-        if status != OK:
-            return status, ys
-        ys = y + h * k3
-        status = state_derivative(ys, *water, eta0 + h * surface_rate, *body, k4)
-        if status != OK:
-            return status, ys
+        for stage in range(4):
+            tau = i * h + (0.0 if stage == 0 else h if stage == 3 else 0.5 * h)
+            if stage == 0:
+                ys = y
+            elif stage == 1:
+                ys = y + (0.5 * h) * k1
+            elif stage == 2:
+                ys = y + (0.5 * h) * k2
+            else:
+                ys = y + h * k3
+            k = k1 if stage == 0 else k2 if stage == 1 else k3 if stage == 2 else k4
+            status = state_derivative(ys, hydro, unit, _moved(strip_u, strip_u_rate, tau),
+                                      _moved(a_sum, a_sum_rate, tau), _moved(a_unit_sum, a_unit_sum_rate, tau),
+                                      _moved(keel_u, keel_u_rate, tau), _moved(keel_a, keel_a_rate, tau),
+                                      keel_p + tau * keel_p_rate, surface_z + tau * surface_rate, *body, k)
+            if status != OK:
+                return status, ys
         y = y + (h / 6.0) * (k1 + 2.0 * (k2 + k3) + k4)
     return OK, y
 
@@ -324,22 +334,33 @@ def hold_inputs(body, forces, velocity, acceleration):
 
 
 @njit(cache=True)
-def advance_held(y, duration_s, n_steps, body, forces, velocity, acceleration, pressure, elevation, elevation_rate):
+def advance_held(y, duration_s, n_steps, body, forces, velocity, acceleration, pressure, elevation, elevation_rate,
+                 velocity_rate, acceleration_rate, pressure_rate):
     """:func:`advance_rk4` from the raw held inputs (:func:`hold_inputs`); returns (status, state).
 
     body, forces, velocity, acceleration: as :func:`hold_inputs` takes them; pressure (n + 1,) Pa at
     the water points (the keel centre's is used); elevation (n + 1,) m, its last the surface at the
-    hull; elevation_rate (n + 1,) m/s, its last the surface's rate, or empty (the surface held
-    still). Every input is checked finite first (else BAD_INPUT), and the result (else NON_FINITE).
+    hull. The rates, each empty for none (the input held still over the step): elevation_rate
+    (n + 1,) m/s (its last, the surface's), velocity_rate (n + 1, 3) m/s2, acceleration_rate
+    (n + 1, 3) m/s3, pressure_rate (n + 1,) Pa/s. Every input is checked finite first (else
+    BAD_INPUT), and the result (else NON_FINITE).
     """
-    if not inputs_finite(forces, velocity, acceleration, pressure, elevation, elevation_rate):
+    if not (inputs_finite(forces, velocity, acceleration, pressure, elevation, elevation_rate)
+            and _finite_2d(velocity_rate) and _finite_2d(acceleration_rate) and _finite_1d(pressure_rate)):
         return BAD_INPUT, y.copy()
     n = velocity.shape[0] - 1
     strip_u, a_sum, a_unit_sum, keel_u, keel_a, held_force, held_c = hold_inputs(body, forces, velocity, acceleration)
+    zero3 = np.zeros((n + 1, 3))
+    u_rate = velocity_rate if velocity_rate.shape[0] > 0 else zero3
+    a_rate = acceleration_rate if acceleration_rate.shape[0] > 0 else zero3
+    strip_u_rate, a_sum_rate, a_unit_sum_rate, keel_u_rate, keel_a_rate, _, _ = hold_inputs(body, forces[:0], u_rate,
+                                                                                            a_rate)
     rate = elevation_rate[n] if elevation_rate.shape[0] > 0 else 0.0
+    p_rate = pressure_rate[0] if pressure_rate.shape[0] > 0 else 0.0
     status, out = advance_rk4(y, duration_s, n_steps, rate, body[:N_HYDRO_PARAMETERS], body[B_UNIT:B_UNIT + n],
                               strip_u, a_sum, a_unit_sum, keel_u, keel_a, pressure[0], elevation[n], body[B_MASS],
-                              body[B_INERTIA:B_INERTIA + 3], body[B_SEABED], held_force, held_c)
+                              body[B_INERTIA:B_INERTIA + 3], body[B_SEABED], held_force, held_c, strip_u_rate,
+                              a_sum_rate, a_unit_sum_rate, keel_u_rate, keel_a_rate, p_rate)
     if status == OK and not _finite_1d(out):
         return NON_FINITE, out
     return status, out

@@ -17,7 +17,10 @@ stage. The surface elevation at the hull, eta, is that of the top strip's water 
 is within L tan(alpha) / (2n) of the axis' crossing of the surface: 0.2 m for 39 strips at 5 deg);
 given its rate d(eta)/dt, the surface moves on its tangent eta + t d(eta)/dt over the step, so the
 wetted length follows it (held still, it lags half a step behind the sea, which shows as a mean
-force first order in the step). Still water is all-zero water kinematics.
+force first order in the step). Given their rates (:class:`WaterRates`, :func:`tangent_rates`), the
+water velocity, acceleration and pressure move on their tangents too: held still while the wetted
+length follows eta, the strip inertia force at the surface, in phase with d(a)/dt, leaves another
+mean force first order in the step. Still water is all-zero water kinematics.
 """
 from __future__ import annotations
 
@@ -34,12 +37,42 @@ from .rigid_body import (EULER, OMEGA, POSITION, STATE_SIZE, VELOCITY, euler_rat
                          rotation_entries, rotation_matrix)
 from .spar import Spar
 
-__all__ = ["HullModel", "HullOutputs", "WaterKinematics"]
+__all__ = ["HullModel", "HullOutputs", "WaterKinematics", "WaterRates", "tangent_rates"]
 
 #: the held inputs as check_inputs names them, with their units
 _FIELDS = (("fairlead_forces_N", "N"), ("water_velocity_m_s", "m/s"), ("water_acceleration_m_s2", "m/s2"),
            ("water_dynamic_pressure_Pa", "Pa"), ("water_elevation_m", "m"), ("water_elevation_rate_m_s", "m/s"))
 _NO_RATE = np.zeros(0)      # elevation rate not given: the surface held still over the step
+
+
+class WaterRates(NamedTuple):
+    """Time derivatives of the held water inputs at the n + 1 water points, for moving them on their
+    tangent within a step: velocity_m_s2 (n + 1, 3) d(u)/dt, acceleration_m_s3 (n + 1, 3) d(a)/dt,
+    dynamic_pressure_Pa_s (n + 1,) d(p)/dt (earth frame). An empty array: that input held still."""
+
+    velocity_m_s2: np.ndarray
+    acceleration_m_s3: np.ndarray
+    dynamic_pressure_Pa_s: np.ndarray
+
+
+_NO_RATES = (np.zeros((0, 3)), np.zeros((0, 3)), np.zeros(0))
+
+
+def tangent_rates(water: WaterKinematics, previous: tuple | None, step_s: float) -> WaterRates:
+    """The rates that move the held water on its tangent within the next step (co-simulation, the
+    water sampled once per step of ``step_s``, s): d(u)/dt is the acceleration input (the waves' local
+    acceleration, exact); d(a)/dt and d(p)/dt the backward differences from ``previous`` = (acceleration
+    (n + 1, 3), pressure (n + 1,)), the inputs one step before (None, or step_s = 0: held still).
+
+    Why: held over a step, the water lags within it by h/2 on average while the wetted length follows
+    eta; the strip inertia force at the surface, in phase with d(a)/dt, then has a spurious mean
+    h/2 <eta d(f)/dt>, first order in h (0.10 MN on the reference spar in the reference sea at
+    h = 0.1 s: tests/test_wave_drift.py). On its tangent the error is second order.
+    """
+    if previous is None or not step_s > 0.0:
+        return WaterRates(water.acceleration_m_s2, _NO_RATES[1], _NO_RATES[2])
+    return WaterRates(water.acceleration_m_s2, (np.asarray(water.acceleration_m_s2) - previous[0]) / step_s,
+                      (np.asarray(water.dynamic_pressure_Pa) - previous[1]) / step_s)
 
 
 class WaterKinematics(NamedTuple):
@@ -307,9 +340,11 @@ class HullModel:
                                 float(water.elevation_m[-1]))
 
     def advance(self, state, duration_s: float, water: WaterKinematics | None = None,
-                fairlead_forces_N=None) -> np.ndarray:
-        """The state (12,) after duration_s (s, > 0) with the inputs held: RK4 in ceil(duration / max_step)
-        equal steps. Raises InputError for bad inputs, HullStateError if the hull leaves the model's range."""
+                fairlead_forces_N=None, water_rates: WaterRates | None = None) -> np.ndarray:
+        """The state (12,) after duration_s (s, > 0) with the inputs held, the water on its tangent where
+        rates are given (the elevation's in ``water``, the others in ``water_rates``): RK4 in
+        ceil(duration / max_step) equal steps. Raises InputError for bad inputs, HullStateError if the
+        hull leaves the model's range."""
         duration_s = float(duration_s)
         if not (math.isfinite(duration_s) and duration_s > 0.0):
             raise InputError("duration_s", duration_s, "must be > 0 s", "s")
@@ -318,10 +353,13 @@ class HullModel:
         arrays = self._shaped_inputs(water, forces)
         n = max(1, int(math.ceil(duration_s / self.max_step_s - 1e-9)))   # equal steps of at most max_step_s
         # one compiled call: finiteness of the inputs, the held values of _held, RK4, finiteness of the result
-        status, y = kernels.advance_held(np.asarray(state, dtype=float), duration_s, n, self._body, *arrays)
+        rates = _NO_RATES if water_rates is None else tuple(np.asarray(r, dtype=float) for r in water_rates)
+        status, y = kernels.advance_held(np.asarray(state, dtype=float), duration_s, n, self._body, *arrays, *rates)
         if status != kernels.OK:
             if status == kernels.BAD_INPUT:
                 self._name_non_finite(arrays)
+                for name, unit, value in zip(WaterRates._fields, ("m/s2", "m/s3", "Pa/s"), rates):
+                    check_finite(f"water_rates.{name}", value, unit)
             if status == kernels.NON_FINITE:
                 raise HullStateError("the hull state became non-finite")
             self._raise_state_error(y, float(water.elevation_m[-1]))

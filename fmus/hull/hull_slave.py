@@ -1,8 +1,10 @@
 """Hull.fmu: the thin pythonfmu slave over :mod:`moorcosim.fmus.hull` (no physics here).
 
 Each FMU step advances the rigid body with fourth-order Runge-Kutta (steps of at most
-``hull_dt``) with every input held at the value set before the step: the fairlead forces and
-the water kinematics at the water points. Outputs are those at the end of the step; the water
+``hull_dt``) from the inputs set before the step: the fairlead forces held, the water at the water
+points on its tangent (:func:`~moorcosim.fmus.hull.hull_model.tangent_rates`: the surface by the
+elevation-rate input, the velocity by the acceleration input, the acceleration and pressure by
+their change since the step before). Outputs are those at the end of the step; the water
 points for the next step are laid for the latest surface elevation input. Supports
 fmi2GetFMUstate/fmi2SetFMUstate. No ``from __future__`` import here: pythonfmu prepends a line
 to this file when it bakes in the build-time arguments.
@@ -12,7 +14,7 @@ import math
 
 from moorcosim.fmus.common.slave import TableSlave
 from moorcosim.fmus.common.validation import InputError, check_integer
-from moorcosim.fmus.hull.hull_model import WaterKinematics
+from moorcosim.fmus.hull.hull_model import WaterKinematics, tangent_rates
 from moorcosim.fmus.hull.interface import (RATE_NAMES, DEFAULT_STRIPS, MOTIONS, N_LINES, WATER_FAMILIES, build_hull,
                                            fmu_error, hull_table)
 
@@ -50,6 +52,7 @@ class Hull(TableSlave):
         self._surface = index(f"water_elevation[{n}]")  # eta at the hull: the top strip's
         self._surface_rate = index(f"water_elevation_rate[{n}]")
         self._last_step_s = 0.0
+        self._previous_water = None  # (acceleration, pressure) inputs of the last step, for tangent_rates
         self.model = None
         self.state = None
 
@@ -65,11 +68,14 @@ class Hull(TableSlave):
         self._lead_steps = check_integer("surface_lead_steps", parameters["surface_lead_steps"], 0, 10)
 
     def advance(self, time_s, step_s):
-        self._last_step_s = float(step_s)
+        w = self._water_in
+        rates = tangent_rates(w, self._previous_water, self._last_step_s)
         try:
-            self.state = self.model.advance(self.state, step_s, self._water_in, self._forces_in)
+            self.state = self.model.advance(self.state, step_s, w, self._forces_in, rates)
         except InputError as error:
             raise fmu_error(error) from None
+        self._previous_water = (w.acceleration_m_s2.copy(), w.dynamic_pressure_Pa.copy())
+        self._last_step_s = float(step_s)
 
     def update_outputs(self, time_s):
         real = self.real
@@ -91,8 +97,8 @@ class Hull(TableSlave):
                                                self._points_out)
 
     def get_physics_state(self):
-        return None if self.state is None else (self.state.copy(), self._last_step_s)
+        return None if self.state is None else (self.state.copy(), self._last_step_s, self._previous_water)
 
     def set_physics_state(self, state):
         if state is not None:
-            self.state, self._last_step_s = state[0].copy(), state[1]
+            self.state, self._last_step_s, self._previous_water = state[0].copy(), state[1], state[2]
