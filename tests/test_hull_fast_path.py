@@ -204,3 +204,5 @@ def test_tangent_rates_are_the_acceleration_and_the_backward_differences():
     with pytest.raises(InputError, match="water_rates.acceleration_m_s3"):
         bad = rates._replace(acceleration_m_s3=np.full_like(rates.acceleration_m_s3, np.nan))
         model.advance(STATE, 0.1, w, forces(3), bad)
+    with pytest.raises(InputError, match=r"water_rates.velocity_m_s2.*must have shape"):
+        model.advance(STATE, 0.1, w, forces(3), rates._replace(velocity_m_s2=np.zeros((3, 3))))

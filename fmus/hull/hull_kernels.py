@@ -233,9 +233,11 @@ def state_derivative(y, hydro, unit, strip_u, a_sum, a_unit_sum, keel_u, keel_a,
 
 
 @njit(cache=True)
-def _moved(held, rate, tau):
-    """held + tau rate (arrays of one shape): a held water input moved on its tangent to tau (s)."""
-    return held + tau * rate
+def _move(held, rate, tau, out):
+    """out = held + tau rate (arrays of one shape): a held water input moved on its tangent to tau (s)."""
+    flat_out, flat_held, flat_rate = out.reshape(-1), held.reshape(-1), rate.reshape(-1)
+    for i in range(flat_out.shape[0]):
+        flat_out[i] = flat_held[i] + tau * flat_rate[i]
 
 
 @njit(cache=True)
@@ -252,6 +254,10 @@ def advance_rk4(y, duration_s, n_steps, surface_rate, hydro, unit, strip_u, a_su
     h = duration_s / n_steps
     body = (mass, inertia_body, seabed_z, held_force, held_c)
     k1, k2, k3, k4 = np.empty(12), np.empty(12), np.empty(12), np.empty(12)
+    # the water at a stage's time tau (strip velocities, the two acceleration sums, keel velocity and
+    # acceleration), moved on its tangent into these arrays
+    u_t, a_t, au_t = np.empty_like(strip_u), np.empty(3), np.empty(3)
+    ku_t, ka_t = np.empty(3), np.empty(3)
     y = y.copy()
     for i in range(n_steps):
         for stage in range(4):
@@ -265,10 +271,13 @@ def advance_rk4(y, duration_s, n_steps, surface_rate, hydro, unit, strip_u, a_su
             else:
                 ys = y + h * k3
             k = k1 if stage == 0 else k2 if stage == 1 else k3 if stage == 2 else k4
-            status = state_derivative(ys, hydro, unit, _moved(strip_u, strip_u_rate, tau),
-                                      _moved(a_sum, a_sum_rate, tau), _moved(a_unit_sum, a_unit_sum_rate, tau),
-                                      _moved(keel_u, keel_u_rate, tau), _moved(keel_a, keel_a_rate, tau),
-                                      keel_p + tau * keel_p_rate, surface_z + tau * surface_rate, *body, k)
+            _move(strip_u, strip_u_rate, tau, u_t)
+            _move(a_sum, a_sum_rate, tau, a_t)
+            _move(a_unit_sum, a_unit_sum_rate, tau, au_t)
+            _move(keel_u, keel_u_rate, tau, ku_t)
+            _move(keel_a, keel_a_rate, tau, ka_t)
+            status = state_derivative(ys, hydro, unit, u_t, a_t, au_t, ku_t, ka_t, keel_p + tau * keel_p_rate,
+                                      surface_z + tau * surface_rate, *body, k)
             if status != OK:
                 return status, ys
         y = y + (h / 6.0) * (k1 + 2.0 * (k2 + k3) + k4)

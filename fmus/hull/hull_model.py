@@ -58,7 +58,8 @@ class WaterRates(NamedTuple):
 _NO_RATES = (np.zeros((0, 3)), np.zeros((0, 3)), np.zeros(0))
 
 
-def tangent_rates(water: WaterKinematics, previous: tuple | None, step_s: float) -> WaterRates:
+def tangent_rates(water: WaterKinematics, previous: tuple | None, step_s: float,
+                  out: WaterRates | None = None) -> WaterRates:
     """The rates that move the held water on its tangent within the next step (co-simulation, the
     water sampled once per step of ``step_s``, s): d(u)/dt is the acceleration input (the waves' local
     acceleration, exact); d(a)/dt and d(p)/dt the backward differences from ``previous`` = (acceleration
@@ -71,8 +72,14 @@ def tangent_rates(water: WaterKinematics, previous: tuple | None, step_s: float)
     """
     if previous is None or not step_s > 0.0:
         return WaterRates(water.acceleration_m_s2, _NO_RATES[1], _NO_RATES[2])
-    return WaterRates(water.acceleration_m_s2, (np.asarray(water.acceleration_m_s2) - previous[0]) / step_s,
-                      (np.asarray(water.dynamic_pressure_Pa) - previous[1]) / step_s)
+    if out is None:  # else into out's arrays (a caller that steps every 0.1 s), returning out
+        out = WaterRates(water.acceleration_m_s2, np.empty(np.shape(water.acceleration_m_s2)),
+                         np.empty(np.shape(water.dynamic_pressure_Pa)))
+    np.subtract(water.acceleration_m_s2, previous[0], out=out.acceleration_m_s3)
+    np.subtract(water.dynamic_pressure_Pa, previous[1], out=out.dynamic_pressure_Pa_s)
+    np.divide(out.acceleration_m_s3, step_s, out=out.acceleration_m_s3)
+    np.divide(out.dynamic_pressure_Pa_s, step_s, out=out.dynamic_pressure_Pa_s)
+    return out
 
 
 class WaterKinematics(NamedTuple):
@@ -290,6 +297,19 @@ class HullModel:
             arrays.append(_NO_RATE)
         return tuple(arrays)
 
+    def _shaped_rates(self, water_rates: WaterRates) -> tuple:
+        """The :class:`WaterRates` as float arrays, each empty or of its input's shape (InputError naming
+        the rate otherwise)."""
+        rates = water_rates
+        if not (isinstance(rates[0], np.ndarray) and isinstance(rates[1], np.ndarray) and isinstance(rates[2], np.ndarray)
+                and rates[0].dtype == rates[1].dtype == rates[2].dtype == np.float64):
+            rates = tuple(np.asarray(r, dtype=float) for r in rates)
+        shapes = (self._shapes[1], self._shapes[2], self._shapes[3])
+        for name, rate, shape in zip(WaterRates._fields, rates, shapes):
+            if rate.size and rate.shape != shape:
+                raise InputError(f"water_rates.{name}", rate.shape, f"must have shape {shape} (or be empty: held)")
+        return rates
+
     @staticmethod
     def _name_non_finite(arrays: tuple) -> None:
         """Raise the InputError naming the first non-finite element of the held inputs (the slow path)."""
@@ -353,7 +373,7 @@ class HullModel:
         arrays = self._shaped_inputs(water, forces)
         n = max(1, int(math.ceil(duration_s / self.max_step_s - 1e-9)))   # equal steps of at most max_step_s
         # one compiled call: finiteness of the inputs, the held values of _held, RK4, finiteness of the result
-        rates = _NO_RATES if water_rates is None else tuple(np.asarray(r, dtype=float) for r in water_rates)
+        rates = _NO_RATES if water_rates is None else self._shaped_rates(water_rates)
         status, y = kernels.advance_held(np.asarray(state, dtype=float), duration_s, n, self._body, *arrays, *rates)
         if status != kernels.OK:
             if status == kernels.BAD_INPUT:

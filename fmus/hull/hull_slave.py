@@ -12,9 +12,11 @@ to this file when it bakes in the build-time arguments.
 
 import math
 
+import numpy as np
+
 from moorcosim.fmus.common.slave import TableSlave
 from moorcosim.fmus.common.validation import InputError, check_integer
-from moorcosim.fmus.hull.hull_model import WaterKinematics, tangent_rates
+from moorcosim.fmus.hull.hull_model import WaterKinematics, WaterRates, tangent_rates
 from moorcosim.fmus.hull.interface import (RATE_NAMES, DEFAULT_STRIPS, MOTIONS, N_LINES, WATER_FAMILIES, build_hull,
                                            fmu_error, hull_table)
 
@@ -52,7 +54,10 @@ class Hull(TableSlave):
         self._surface = index(f"water_elevation[{n}]")  # eta at the hull: the top strip's
         self._surface_rate = index(f"water_elevation_rate[{n}]")
         self._last_step_s = 0.0
-        self._previous_water = None  # (acceleration, pressure) inputs of the last step, for tangent_rates
+        # the acceleration and pressure inputs of the last step (for tangent_rates) and the rates' arrays
+        self._previous_water = (np.zeros((n, 3)), np.zeros(n))
+        self._has_previous = False
+        self._rates = WaterRates(self._water_in.acceleration_m_s2, np.zeros((n, 3)), np.zeros(n))
         self.model = None
         self.state = None
 
@@ -65,16 +70,20 @@ class Hull(TableSlave):
 
     def setup(self, parameters):
         self.model, self.state = build_hull(parameters, self.n_strips)
+        self._has_previous, self._last_step_s = False, 0.0
         self._lead_steps = check_integer("surface_lead_steps", parameters["surface_lead_steps"], 0, 10)
 
     def advance(self, time_s, step_s):
         w = self._water_in
-        rates = tangent_rates(w, self._previous_water, self._last_step_s)
+        previous = self._previous_water
+        rates = tangent_rates(w, previous if self._has_previous else None, self._last_step_s, self._rates)
         try:
             self.state = self.model.advance(self.state, step_s, w, self._forces_in, rates)
         except InputError as error:
             raise fmu_error(error) from None
-        self._previous_water = (w.acceleration_m_s2.copy(), w.dynamic_pressure_Pa.copy())
+        np.copyto(previous[0], w.acceleration_m_s2)
+        np.copyto(previous[1], w.dynamic_pressure_Pa)
+        self._has_previous = True
         self._last_step_s = float(step_s)
 
     def update_outputs(self, time_s):
@@ -97,8 +106,12 @@ class Hull(TableSlave):
                                                self._points_out)
 
     def get_physics_state(self):
-        return None if self.state is None else (self.state.copy(), self._last_step_s, self._previous_water)
+        if self.state is None:
+            return None
+        return (self.state.copy(), self._last_step_s, self._has_previous, tuple(p.copy() for p in self._previous_water))
 
     def set_physics_state(self, state):
         if state is not None:
-            self.state, self._last_step_s, self._previous_water = state[0].copy(), state[1], state[2]
+            self.state, self._last_step_s, self._has_previous = state[0].copy(), state[1], state[2]
+            for target, saved in zip(self._previous_water, state[3]):
+                target[:] = saved
