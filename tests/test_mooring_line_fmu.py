@@ -51,6 +51,37 @@ def test_fmpy_equals_library(fmu_dir):
         host.close()
 
 
+def test_water_node_positions_are_the_catenarys_when_read_and_after_a_rollback(fmu_dir):
+    # quasi-static mode computes them only when they are read (TableSlave's lazy outputs): read alone,
+    # with the forces or not at all for a while, they are those of the catenary for the fairlead now
+    lt = reference_line_type()
+    host = FmpyHost(fmu_dir / "MooringLine.fmu")
+    vin = host.real_references(INPUTS)
+    nodes = [f"water_node_{a}[{i}]" for a in "xyz" for i in range(1, 5)]
+    vnodes, vforces = host.real_references(nodes), host.real_references(OUTPUTS[:1])
+    arc = np.linspace(0.0, lt.length_m, 21)[-4:][::-1]  # the top 4 element ends, fairlead first
+    try:
+        for k in range(12):
+            fairlead = fairlead_path(k * 1.7)
+            host.set_real_vr(vin, fairlead)
+            host.get_real_vr(vforces)
+            if k % 3 == 0:       # not read at every step
+                sol = solve_catenary(np.array(reference_anchor(1)), fairlead, lt.length_m, lt.ea_N,
+                                     lt.wet_weight_N_m(ref.WATER_DENSITY_KG_M3, ref.GRAVITY_M_S2), -ref.WATER_DEPTH_M)
+                np.testing.assert_allclose(host.get_real_vr(vnodes), sol.state_at(arc)[0].T.ravel(), rtol=1e-12)
+            if k == 7:  # saved while the positions are not up to date: restored, they are those of k = 7
+                saved = host.fmu.getFMUstate()
+                saved_nodes = solve_catenary(np.array(reference_anchor(1)), fairlead, lt.length_m, lt.ea_N,
+                                             lt.wet_weight_N_m(ref.WATER_DENSITY_KG_M3, ref.GRAVITY_M_S2),
+                                             -ref.WATER_DEPTH_M).state_at(arc)[0].T.ravel()
+            host.step(STEP_S)
+        host.fmu.setFMUstate(saved)
+        np.testing.assert_allclose(host.get_real_vr(vnodes), saved_nodes, rtol=1e-12)
+        host.fmu.freeFMUstate(saved)
+    finally:
+        host.close()
+
+
 def test_libcosim_equals_library(fmu_dir):
     host = LibcosimHost(fmu_dir / "MooringLine.fmu", step_s=STEP_S)
     vin, vout = host.real_references(INPUTS), host.real_references(OUTPUTS)

@@ -27,6 +27,11 @@ last finite values; and the next ``fmi2DoStep`` (also the failing one) returns
 ``fmi2Discard``, which a master sees as "this step could not be computed" and stops or
 retries on. pythonfmu offers a Python slave no way to return ``fmi2Error`` itself.
 
+Lazy outputs. A subclass may name a block of Real outputs ``lazy_outputs`` (a slice of value
+references) and write them in ``update_lazy_outputs(time_s)``: they are brought up to date only
+when a ``get_real`` asks for one of them after the other outputs were evaluated (positions a
+master may not read every step).
+
 Direct feedthrough. With ``feedthrough = True`` (a memory-less FMU such as the wave field),
 outputs are evaluated when they are read, at the current time, whenever an input or the time
 changed since the last evaluation: a get after a set returns outputs consistent with the new
@@ -56,6 +61,7 @@ class TableSlave(Fmi2Slave):
     """pythonfmu slave whose interface is a :class:`VariableTable`; see the module docstring."""
 
     feedthrough: ClassVar[bool] = False
+    lazy_outputs: slice | None = None  # see the module docstring, "Lazy outputs"
     default_experiment: ClassVar[DefaultExperiment] = DefaultExperiment(start_time=0.0, stop_time=10.0, step_size=0.1)
 
     def __init__(self, table: VariableTable, **kwargs):
@@ -77,6 +83,7 @@ class TableSlave(Fmi2Slave):
                                     and v.type == "Real"], dtype=int)
         self._initial_key = self._failed_key = None
         self._index_cache: dict = {}
+        self._lazy_stale = False
         for vr, var in enumerate(table):
             if var.type == "Real":
                 self.real[vr] = var.default
@@ -93,6 +100,9 @@ class TableSlave(Fmi2Slave):
 
     def update_outputs(self, time_s: float) -> None:
         """Write the outputs for ``time_s`` into ``self.real``."""
+
+    def update_lazy_outputs(self, time_s: float) -> None:
+        """Write the ``lazy_outputs`` for ``time_s`` into ``self.real`` (after :meth:`update_outputs`)."""
 
     def get_physics_state(self) -> Any:
         """A copy of whatever the physics needs to resume from now (for fmi2GetFMUstate)."""
@@ -143,6 +153,8 @@ class TableSlave(Fmi2Slave):
         try:
             self.setup(parameters)
             self.update_outputs(self.time_s)
+            if self.lazy_outputs is not None:
+                self.update_lazy_outputs(self.time_s)
         except Exception:  # noqa: BLE001 - incomplete values; exit_initialization_mode reports them
             self._failed_key, self._initial_key = key, None
             return
@@ -169,10 +181,22 @@ class TableSlave(Fmi2Slave):
             self._initial_outputs()
         elif self.feedthrough and self._inputs_changed and self.fault is None:
             self._guard(self._evaluate_outputs)
+        if self._lazy_stale and self.fault is None and self._asks_lazy(vrs):
+            self._guard(self._evaluate_lazy)
         if len(vrs) <= _SHORT:
             real = self.real
             return [real[vr] for vr in vrs]
         return self.real[self._index(vrs)].tolist()
+
+    def _asks_lazy(self, vrs) -> bool:
+        """Whether the value references ``vrs`` include one of the lazy outputs."""
+        lazy = self.lazy_outputs
+        if lazy is None:
+            return False
+        if len(vrs) <= _SHORT:
+            return any(lazy.start <= vr < lazy.stop for vr in vrs)
+        index = self._index(vrs)
+        return bool(((index >= lazy.start) & (index < lazy.stop)).any())
 
     def set_real(self, vrs, values):
         if len(vrs) <= _SHORT:  # a plain loop beats numpy's list-to-array conversion for a few values
@@ -219,7 +243,8 @@ class TableSlave(Fmi2Slave):
 
     def _get_fmu_state(self):
         return {"real": self.real.copy(), "other": dict(self.other), "time": self.time_s, "fault": self.fault,
-                "inputs_changed": self._inputs_changed, "physics": self.get_physics_state()}
+                "inputs_changed": self._inputs_changed, "lazy_stale": self._lazy_stale,
+                "physics": self.get_physics_state()}
 
     def _set_fmu_state(self, state):
         self.real[:] = state["real"]
@@ -227,6 +252,7 @@ class TableSlave(Fmi2Slave):
         self.time_s = state["time"]
         self.fault = state["fault"]
         self._inputs_changed = state["inputs_changed"]
+        self._lazy_stale = state["lazy_stale"]
         self.set_physics_state(state["physics"])
 
     # -- internals ------------------------------------------------------------------------------
@@ -240,6 +266,16 @@ class TableSlave(Fmi2Slave):
                 raise FloatingPointError(f"non-finite output {bad}")
         self._last_outputs = outputs
         self._inputs_changed = False
+        self._lazy_stale = self.lazy_outputs is not None
+
+    def _evaluate_lazy(self):
+        self.update_lazy_outputs(self.time_s)
+        block = self.real[self.lazy_outputs]
+        if not math.isfinite(np.add.reduce(block)):
+            bad = self.table.variables[self.lazy_outputs.start + int(np.argmin(np.isfinite(block)))].name
+            raise FloatingPointError(f"non-finite output {bad}")
+        self._last_outputs = self.real[self._real_output_vrs]
+        self._lazy_stale = False
 
     def _guard(self, function, *args) -> bool:
         """Run ``function``; on any exception log it, restore the last outputs and return False."""

@@ -41,6 +41,11 @@ class MooringLine(TableSlave):
             self._water_target = slice(self._water_nodes_out[0].start, self._water_nodes_out[2].stop)
         if node_outputs:
             self._nodes_out = [self.family(f"node_{a}") for a in "xyz"]
+        # the water-node and node position outputs, one contiguous block (None without any)
+        positions = [i for i, v in enumerate(self.table) if v.name.startswith(("water_node_", "node_"))]
+        self._positions = slice(positions[0], positions[-1] + 1) if positions else None
+        if positions and positions != list(range(positions[0], positions[-1] + 1)):
+            raise ValueError("MooringLine: the node position outputs must be contiguous")
         self.line = None
 
     def setup(self, parameters):
@@ -57,6 +62,8 @@ class MooringLine(TableSlave):
         if self.use_water:  # (water_nodes, 3) views of the input families (the wrapper never rebinds self.real)
             k = self.water_nodes
             self._water_views = (self.real[self._water_u].reshape(3, k).T, self.real[self._water_a].reshape(3, k).T)
+        # quasi-static: the node positions are computed when they are read (they cost more than the forces)
+        self.lazy_outputs = None if self.dynamic or not self._positions else self._positions
         if self.dynamic and self.water_nodes:
             # where the water-node position outputs come from in the unknown vector: x of the top
             # water_nodes nodes (fairlead first), then y, then z, as the outputs are laid out
@@ -103,8 +110,12 @@ class MooringLine(TableSlave):
         minimum = math.hypot(eq.h_anchor, anchor[2])  # the anchor tension
         real[self._forces] = (*fairlead, math.hypot(eq.h, eq.v), *anchor, minimum, minimum)
         self.other[self._slack] = bool(minimum <= 0.0)
-        if self.water_nodes or self.node_outputs:
-            nodes = self.line.node_positions(eq, self._qs_arc_lengths)
+        self._equilibrium = eq
+
+    def update_lazy_outputs(self, time_s):
+        """Quasi-static mode: the node positions of the catenary last solved."""
+        real = self.real
+        nodes = self.line.node_positions(self._equilibrium, self._qs_arc_lengths)
         if self.water_nodes:  # fairlead first: x of each, then y, then z
             real[self._water_target] = nodes[::-1][: self.water_nodes].T.ravel()
         if self.node_outputs:
@@ -112,8 +123,12 @@ class MooringLine(TableSlave):
                 real[s] = nodes[:, k]
 
     def get_physics_state(self):
-        return self.line.get_state() if self.dynamic else None
+        if self.dynamic:
+            return self.line.get_state()
+        return getattr(self, "_equilibrium", None)  # quasi-static: the catenary the lazy positions come from
 
     def set_physics_state(self, state):
         if self.dynamic and state is not None:
             self.line.set_state(state)
+        elif not self.dynamic:
+            self._equilibrium = state
