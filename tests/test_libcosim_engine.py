@@ -128,7 +128,7 @@ def test_libcosim_and_the_built_in_master_differ_by_no_more_than_their_first_ord
 
 def test_the_standard_deviations_of_line1_tension_and_surge_agree_within_2_percent(runs):
     """std_total over the record after the ramp, within 2 % (the issue's figure). Found: tension
-    +0.8 %, surge -0.3 %. (Before Hull.fmu laid its water points for the Jacobi master's later
+    +1.0 %, surge -0.1 %. (Before Hull.fmu laid its water points for the Jacobi master's later
     evaluation of the waves, ``surface_lead_steps = 2`` in the export, surge differed by 6 %.)"""
     def std(engine, quantity):
         stats, _, _ = run_statistics(runs[(engine, H_S)], RAMP_S)
