@@ -122,17 +122,20 @@ def test_convergence_in_line_step_and_element_count():
     assert wave_frequency_std(10) == pytest.approx(base, rel=0.1)  # 200 m elements: coarse
 
 
-def test_water_at_the_top_nodes_is_interpolated_linearly_along_the_elements():
+@pytest.mark.parametrize("sheared", [False, True])
+def test_water_at_the_top_nodes_is_interpolated_linearly_along_the_elements(sheared):
     # DynamicLine updates the Gauss-point water of the top elements in place; the reference is
-    # RodLine.water_at_gauss with the whole node arrays (the own 1.3 m/s current below the top
-    # nodes, the given values at them): (1 - xi) v_e + xi v_{e+1} along every element
+    # RodLine.water_at_gauss with the whole node arrays (the own current below the top nodes: 1.3 m/s,
+    # or sheared from 0.2 m/s at the seabed; the given values at them): (1 - xi) v_e + xi v_{e+1}
     from moorcosim.fmus.common.validation import InputError
     from moorcosim.fmus.mooring_line.dynamic_line import DynamicLine
     from moorcosim.fmus.waves.current import CurrentProfile
 
     lt = reference_line_type()
+    current = (CurrentProfile(np.array([-ref.WATER_DEPTH_M, 0.0]), np.array([0.2, 1.3]), 0.0) if sheared
+               else CurrentProfile.uniform(1.3, 0.0))
     line = RodLine(lt, 20, ANCHOR, RHO, G, Seabed(-ref.WATER_DEPTH_M, ref.SEABED_STIFFNESS_N_M2, 0.0),
-                   current=CurrentProfile.uniform(1.3, 0.0))
+                   current=current)
     dynamic = DynamicLine(line, FAIRLEAD, 0.025, water_nodes=4)
     rng = np.random.default_rng(7)
     for _ in range(3):  # in place: each call must overwrite what the previous one wrote
@@ -144,7 +147,8 @@ def test_water_at_the_top_nodes_is_interpolated_linearly_along_the_elements():
         want_u, want_a = line.water_at_gauss(dynamic.integrator.x, node_u, node_a)
         np.testing.assert_allclose(got_u, want_u, rtol=0, atol=1e-15)
         np.testing.assert_allclose(got_a, want_a, rtol=0, atol=1e-15)
-    assert np.allclose(got_u[:15], [1.3, 0.0, 0.0])  # elements below the top nodes: the current only
+    if not sheared:
+        assert np.allclose(got_u[:15], [1.3, 0.0, 0.0])  # elements below the top nodes: the current only
     # the same through advance, with a transposed view as the FMU passes, and the bad entry named
     dynamic.advance(0.1, FAIRLEAD, np.zeros(3), np.ascontiguousarray(u.T).T, a)
     u[2, 1] = np.nan

@@ -312,6 +312,18 @@ def inputs_finite(forces, velocity, acceleration, pressure, elevation, elevation
 
 
 @njit(cache=True)
+def strip_sums(unit, strip_acceleration):
+    """(sum_i a_i, sum_i unit_i a_i), (3,) each, m/s2, of the strip accelerations (n, 3) with unit (n,) the
+    strip centres / L: the strip inertia force is linear in the held a_i, so these two sums carry it."""
+    a_sum, a_unit_sum = np.zeros(3), np.zeros(3)
+    for c in range(3):
+        for i in range(unit.shape[0]):
+            a_sum[c] += strip_acceleration[i, c]
+            a_unit_sum[c] += unit[i] * strip_acceleration[i, c]
+    return a_sum, a_unit_sum
+
+
+@njit(cache=True)
 def hold_inputs(body, forces, velocity, acceleration):
     """The held arguments of :func:`state_derivative` from the raw inputs: (strip velocities (n, 3),
     sum_i a_i, sum_i unit_i a_i (the inertia term is linear in the held strip accelerations a_i),
@@ -324,15 +336,13 @@ def hold_inputs(body, forces, velocity, acceleration):
     unit = body[B_UNIT:B_UNIT + n]
     fairleads = body[B_UNIT + n:B_UNIT + n + 3 * k].reshape((k, 3))
     strip_u = np.empty((n, 3))
-    a_sum, a_unit_sum = np.zeros(3), np.zeros(3)
+    a_sum, a_unit_sum = strip_sums(unit, acceleration[1:])
     keel_u, keel_a = np.empty(3), np.empty(3)
     held_force, held_c = np.empty(3), np.zeros((3, 3))
     for c in range(3):
         keel_u[c], keel_a[c] = velocity[0, c], acceleration[0, c]
         for i in range(n):
             strip_u[i, c] = velocity[i + 1, c]
-            a_sum[c] += acceleration[i + 1, c]
-            a_unit_sum[c] += unit[i] * acceleration[i + 1, c]
         total = 0.0
         for j in range(k):
             total += forces[j, c]
@@ -376,7 +386,7 @@ def advance_held(y, duration_s, n_steps, body, forces, velocity, acceleration, p
 
 
 @njit(cache=True)
-def _points_along_axis(x0, x1, x2, ex, ey, ez, keel_s, length, unit, points):
+def points_along_axis(x0, x1, x2, ex, ey, ez, keel_s, length, unit, points):
     """points (n + 1, 3): the keel centre x + sigma_k e, then the strip centres x + (sigma_k + L unit_i) e (m)."""
     for c, (xc, ec) in enumerate(((x0, ex), (x1, ey), (x2, ez))):
         points[0, c] = xc + keel_s * ec
@@ -421,7 +431,7 @@ def hull_outputs(y, body, surface_z, fairleads_out, motions_out, points_out):
     motions_out[3], motions_out[4], motions_out[5] = phi, theta, psi
     motions_out[6], motions_out[7], motions_out[8] = v0, v1, v2
     motions_out[9], motions_out[10], motions_out[11] = p + c * math.tan(theta), q * cf - r * sf, c / ct
-    _points_along_axis(x0, x1, x2, r02, r12, r22, body[KEEL_S], length, body[B_UNIT:B_UNIT + n], points_out)
+    points_along_axis(x0, x1, x2, r02, r12, r22, body[KEEL_S], length, body[B_UNIT:B_UNIT + n], points_out)
     return OK, length
 
 
@@ -443,5 +453,5 @@ def lay_points(y, body, ahead_s, surface_z, points_out):
     if status != OK:
         return status
     n = points_out.shape[0] - 1
-    _points_along_axis(x0, x1, x2, r02, r12, r22, body[KEEL_S], length, body[B_UNIT:B_UNIT + n], points_out)
+    points_along_axis(x0, x1, x2, r02, r12, r22, body[KEEL_S], length, body[B_UNIT:B_UNIT + n], points_out)
     return OK

@@ -55,7 +55,7 @@ class WaterRates(NamedTuple):
     dynamic_pressure_Pa_s: np.ndarray
 
 
-_NO_RATES = (np.zeros((0, 3)), np.zeros((0, 3)), np.zeros(0))
+_NO_RATES = (np.zeros((0, 3)), np.zeros((0, 3)), _NO_RATE)  # no water rates: the water held still
 
 
 def tangent_rates(water: WaterKinematics, previous: tuple | None, step_s: float,

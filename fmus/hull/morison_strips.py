@@ -115,8 +115,6 @@ class MorisonHull:
         area = spar.section_area_m2
         self._rho_g = rho * g
         self._unit = (np.arange(self.n_strips) + 0.5) / self.n_strips    # strip centres / L
-        self._weights = np.vstack([np.ones(self.n_strips), self._unit])     # (2, n): sums and first moments
-        self._sigma_points = np.full(self.n_strips + 1, float(spar.keel_body_z_m))   # scratch, keel first
         self._keel_z = spar.keel_body_z_m                              # sigma of the keel, m (< 0)
         self._radius = spar.radius_m
         self._area = area
@@ -170,8 +168,11 @@ class MorisonHull:
 
     def points_along_axis(self, position_m, axis, wetted_length_m: float) -> np.ndarray:
         """(n + 1, 3) keel centre and strip centres for CG position (3,), axis (3,) and wetted length (m)."""
-        self._sigma_points[1:] = self._keel_z + wetted_length_m * self._unit
-        return np.add(position_m, self._sigma_points[:, None] * np.asarray(axis, dtype=float))
+        points = np.empty((self.n_strips + 1, 3))
+        x, e = np.asarray(position_m, dtype=float), np.asarray(axis, dtype=float)
+        kernels.points_along_axis(x[0], x[1], x[2], e[0], e[1], e[2], self._keel_z, float(wetted_length_m), self._unit,
+                                  points)
+        return points
 
     def hold(self, strip_velocity_m_s, strip_acceleration_m_s2, keel_velocity_m_s, keel_acceleration_m_s2,
              keel_dynamic_pressure_Pa, surface_z_m: float) -> "HeldWater":
@@ -181,8 +182,7 @@ class MorisonHull:
         keel_velocity_m_s, keel_acceleration_m_s2: (3,), keel_dynamic_pressure_Pa: water at the keel
         centre; surface_z_m: eta at the hull. Earth frame, SI.
         """
-        # sums over strips of a_i and of (i - 1/2)/n a_i: the inertia term is linear in the held a_i
-        a_sum, a_unit_sum = self._weights @ strip_acceleration_m_s2
+        a_sum, a_unit_sum = kernels.strip_sums(self._unit, np.asarray(strip_acceleration_m_s2, dtype=float))
         return HeldWater(np.ascontiguousarray(strip_velocity_m_s, dtype=float), a_sum, a_unit_sum,
                          np.array(keel_velocity_m_s, dtype=float), np.array(keel_acceleration_m_s2, dtype=float),
                          float(keel_dynamic_pressure_Pa), float(surface_z_m))

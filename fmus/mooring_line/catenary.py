@@ -513,14 +513,10 @@ class CatenaryLine:
         """The whole :class:`CatenarySolution` of an :meth:`equilibrium`."""
         return _make(self.anchor_m, eq, self.length_m, self.ea_N, self.wet_weight_N_m, self.friction_coefficient)
 
-    def positions_at(self, eq: Equilibrium, s_m: np.ndarray) -> np.ndarray:
+    def positions_at(self, eq: Equilibrium, s_m) -> np.ndarray:
         """Positions (n, 3), m, earth frame, at unstretched arc lengths ``s_m`` (n,) from the anchor (m, in
-        [0, L], a float array) of an :meth:`equilibrium`: those of :meth:`CatenarySolution.state_at`."""
-        if not (s_m.min() >= 0.0 and s_m.max() <= self.length_m):
-            check_range("s_m", s_m, 0.0, self.length_m, unit="m")
-        return _state_kernel(s_m, eq.h, eq.v, eq.lb, eq.touchdown_x, self.length_m, self.ea_N, self.wet_weight_N_m,
-                             self.friction_coefficient, eq.regime == REGIME_SLACK, self.anchor_m,
-                             np.array((eq.ex, eq.ey, 0.0)))[0]
+        [0, L]) of an :meth:`equilibrium`: :meth:`CatenarySolution.state_at` of its solution."""
+        return self.solution(eq).state_at(s_m)[0]
 
 
 class Equilibrium(NamedTuple):

@@ -137,18 +137,8 @@ class DynamicLine:
             raise InputError("fairlead_z", fairlead[2], f"must be above the seabed z = {self.line.seabed.z_m:.6g} m",
                              "m")
         x = self.integrator.x
-        given = water_velocity_m_s is not None or water_acceleration_m_s2 is not None
-        if given and self._own_water_constant:
+        if water_velocity_m_s is not None or water_acceleration_m_s2 is not None:
             water = self._water_from_top_nodes(water_velocity_m_s, water_acceleration_m_s2)
-        elif given:  # a sheared current: the own current at the nodes moves with the shape
-            node_u = self.line.current_at_nodes(x)
-            node_a = np.zeros_like(node_u)
-            k = self.water_nodes
-            for name, values, target in (("water_velocity", water_velocity_m_s, node_u),
-                                         ("water_acceleration", water_acceleration_m_s2, node_a)):
-                if values is not None:
-                    target[::-1][:k] = self._checked_water(name, values)  # fairlead first
-            water = self.line.water_at_gauss(x, node_u, node_a)
         else:
             if self._own_water is None or not self._own_water_constant:
                 self._own_water = self.line.water_at_gauss(x)
@@ -166,10 +156,11 @@ class DynamicLine:
 
     def _water_from_top_nodes(self, velocity_m_s, acceleration_m_s2):
         """(velocity, acceleration) at the Gauss points for water given at the top nodes and the
-        line's own current (uniform over depth, or none) elsewhere: only the top elements change
-        from step to step, updated in place by :func:`_top_water_to_gauss`."""
+        line's own current elsewhere, linear along each element: the top elements are updated in
+        place by :func:`_top_water_to_gauss`; the others change only under a sheared current, whose
+        speed at the nodes moves with the shape (then everything is laid again)."""
         k = self.water_nodes
-        if self._top_water is None:
+        if self._top_water is None or not self._own_water_constant:
             self._own_nodes = self.line.current_at_nodes(self.integrator.x)
             self._top_water = self.line.water_at_gauss(self.integrator.x, self._own_nodes,
                                                        np.zeros_like(self._own_nodes))
