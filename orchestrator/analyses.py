@@ -44,7 +44,7 @@ from __future__ import annotations
 
 import csv
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import numpy as np
@@ -106,6 +106,10 @@ class Results:
     stop_reason: str | None = None
     #: wall-clock time in s of the time loop ("total") and of each simulator in it (Master.wall_s)
     wall_s: dict = field(default_factory=dict)
+    #: wall-clock time in s before the time loop: "setup" (the plan: equilibrium, parameters), "load"
+    #: (instantiate and initialise every FMU, with any kernel compile the machine's cache lacks) and
+    #: "initialize" (the master's initial exchange)
+    startup_s: dict = field(default_factory=dict)
 
 
 def _indexed(model_description, stem: str) -> int:
@@ -241,13 +245,18 @@ def run_analysis(system: System, case: str | Case, analysis: str, duration_s: fl
     """
     if analysis in ANALYSES and not ANALYSES[analysis].hull and motion is None:
         motion = run_analysis(system, case, "quasi_static", duration_s, fmu_dir)
+    start = time.perf_counter()
     plan = plan_analysis(system, case, analysis, duration_s, fmu_dir, motion=motion, line_mode=line_mode)
+    loading = time.perf_counter()
     fmu_dir = Path(fmu_dir)
     sims = {}
     try:
         for instance in plan.instances:
             sims[instance.name] = FmpyHost(fmu_dir / instance.fmu, instance.parameters, instance_name=instance.name)
+        loaded = time.perf_counter()
         results = run_plan(plan, sims, progress, sink)
+        results = replace(results, startup_s={"setup": loading - start, "load": loaded - loading,
+                                              **results.startup_s})
     finally:
         for sim in sims.values():
             sim.close()
@@ -271,12 +280,14 @@ def run_plan(plan: AnalysisPlan, sims: dict, progress=None, sink=None) -> Result
     if strategy.hull:
         recorded["hull"] = ["surge", "heave", "pitch"] + [f"fairlead{j}_{a}" for j in range(1, n_lines + 1)
                                                           for a in AXES]
+    initializing = time.perf_counter()
     master = Master(sims, plan.connections, plan.macro_step_s, plan.groups, recorded=recorded)
     master.initialize()
     hull_record = np.zeros((steps + 1, 3 + 3 * n_lines))
     tensions = np.zeros((steps + 1, n_lines))
     recorded, stop_reason = 0, None
     loop_start = time.perf_counter()
+    startup_s = {"initialize": loop_start - initializing}
     try:
         for k in range(steps + 1):
             if k:
@@ -311,7 +322,7 @@ def run_plan(plan: AnalysisPlan, sims: dict, progress=None, sink=None) -> Result
         fairleads = motion.fairlead_m[:n]
     completed = stop_reason is None
     return Results(plan.analysis, plan.case, plan.equilibrium, time_s, surge, heave, pitch, tensions[:n], fairleads,
-                   completed, None if completed else float(time_s[-1]), stop_reason, wall_s)
+                   completed, None if completed else float(time_s[-1]), stop_reason, wall_s, startup_s)
 
 
 def write_results(path: Path, results: Results) -> Path:

@@ -5,16 +5,26 @@ it as a top-level module and two FMUs whose slaves share a name cannot live in o
 and a copy of the whole ``moorcosim.fmus`` physics package under ``resources/moorcosim/``.
 Every FMU bundles the same complete package, so whichever FMU a process loads first can
 serve the imports of all the others.
+
+Compiled kernels. :func:`compile_kernels` loads each FMU once (a new process and a fresh unzip
+each, as a host would) and steps it, which compiles its numba kernels into the machine's cache
+(:mod:`moorcosim.fmus.common.kernel_cache`) for every later load in any host; ``moorcosim
+build-fmus`` does it after building unless ``--no-compile``. Kernel sets already compiled are
+skipped, so it costs nothing the second time.
 """
 from __future__ import annotations
 
+import json
 import shutil
+import subprocess
 import sys
 import tempfile
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from pathlib import Path
 
 import moorcosim.fmus
+from moorcosim.fmus.common import kernel_cache
 from moorcosim.fmus.hull.interface import DEFAULT_STRIPS
 from moorcosim.fmus.mooring_line.interface import DEFAULT_WATER_NODES
 from moorcosim.fmus.waves.interface import DEFAULT_POINTS
@@ -95,3 +105,72 @@ def build_fmus(out_dir: str | Path, waves_points: int = DEFAULT_POINTS, line_wat
     finally:
         sys.path[:] = saved_path  # pythonfmu inserts the slave's folder into sys.path
     return built
+
+
+#: the kernel sets (:data:`kernel_cache.COMPILE_ESTIMATE_S`) and the FMU and mode that compile each
+KERNEL_SETS = {"Waves": ("Waves.fmu", ""), "MooringLine quasi_static": ("MooringLine.fmu", "quasi_static"),
+               "MooringLine dynamic": ("MooringLine.fmu", "dynamic"), "Hull": ("Hull.fmu", "")}
+
+# one load of an FMU as a host makes it, timed: a fresh unzip, defaults but the mode, then steps of
+# 0.1 s, each followed by a read of every Real output (FMPy raises if a call fails); prints the times
+_LOAD_AND_STEP = r"""
+import json, sys, tempfile, time
+import fmpy
+from fmpy.fmi2 import FMU2Slave
+path, mode, steps = sys.argv[1], sys.argv[2], int(sys.argv[3])
+t0 = time.perf_counter()
+md = fmpy.read_model_description(path)
+outputs = [v.valueReference for v in md.modelVariables if v.causality == "output" and v.type == "Real"]
+fmu = FMU2Slave(guid=md.guid, unzipDirectory=fmpy.extract(path, tempfile.mkdtemp(prefix="moorcosim_load_")),
+                modelIdentifier=md.coSimulation.modelIdentifier, instanceName="load")
+fmu.instantiate(loggingOn=False)
+t1 = time.perf_counter()
+fmu.setupExperiment(startTime=0.0)
+fmu.enterInitializationMode()
+if mode:
+    fmu.setString([{v.name: v.valueReference for v in md.modelVariables}["mode"]], [mode])
+fmu.exitInitializationMode()
+t2 = time.perf_counter()
+for k in range(steps):
+    fmu.doStep(currentCommunicationPoint=0.1 * k, communicationStepSize=0.1)
+    fmu.getReal(outputs)
+t3 = time.perf_counter()
+fmu.terminate()
+print(json.dumps({"instantiate": t1 - t0, "initialize": t2 - t1, "steps": t3 - t2, "total": t3 - t0}))
+"""
+
+
+def load_in_new_process(fmu_path: str | Path, mode: str = "", steps: int = 1) -> dict[str, float]:
+    """Load ``fmu_path`` in FMPy in a new process from a fresh unzip, with its defaults (and ``mode``
+    for MooringLine.fmu), and take ``steps`` steps of 0.1 s, each with a read of every Real output.
+    Returns the wall times in s: ``instantiate`` (model description, unzip, instantiate),
+    ``initialize`` (to the end of initialization mode), ``steps`` and ``total``. RuntimeError with
+    the child's error if it fails."""
+    done = subprocess.run([sys.executable, "-c", _LOAD_AND_STEP, str(fmu_path), mode, str(steps)],
+                          capture_output=True, text=True)
+    if done.returncode:
+        raise RuntimeError(f"loading {Path(fmu_path).name} ({mode or 'defaults'}) failed:\n"
+                           f"{done.stderr.strip()[-2000:]}")
+    return json.loads(done.stdout.strip().splitlines()[-1])
+
+
+def compile_kernels(fmu_dir: str | Path, workers: int = 2, log=print, names=tuple(KERNEL_SETS)) -> dict[str, float]:
+    """Compile the kernel sets ``names`` (keys of :data:`KERNEL_SETS`) of the FMUs in ``fmu_dir`` into
+    the machine's cache (module docstring), those not yet compiled, ``workers`` at a time; return
+    each compiled set's wall time in s. ``log`` gets one notice before and a line per set.
+    RuntimeError if a load fails."""
+    todo = [name for name in names if not kernel_cache.ready(name)]
+    if not todo:
+        return {}
+    around = sum(kernel_cache.COMPILE_ESTIMATE_S[n] for n in todo) / min(workers, len(todo))
+    log(f"compiling kernels, once per machine, ~{around:.0f} s: {', '.join(todo)} (cache: {kernel_cache.version_dir()})")
+
+    def one(name):
+        fmu, mode = KERNEL_SETS[name]
+        return name, load_in_new_process(Path(fmu_dir) / fmu, mode, steps=3)["total"]
+
+    with ThreadPoolExecutor(max_workers=max(1, workers)) as pool:
+        seconds = dict(pool.map(one, todo))
+    for name, s in seconds.items():
+        log(f"  {name}: {s:.1f} s")
+    return seconds

@@ -6,11 +6,13 @@ import sys
 
 
 def _build_fmus(args) -> int:
-    from .build import build_fmus
+    from .build import build_fmus, compile_kernels
 
     for path in build_fmus(args.out, waves_points=args.waves_points, line_water_nodes=args.line_water_nodes,
                            line_node_outputs=args.line_node_outputs, hull_strips=args.hull_strips):
         print(path)
+    if not args.no_compile:
+        compile_kernels(args.out, log=lambda text: print(text, file=sys.stderr, flush=True))
     return 0
 
 
@@ -121,6 +123,8 @@ def parser() -> argparse.ArgumentParser:
                    help="top nodes of MooringLine.fmu that take water kinematics (default 4)")
     b.add_argument("--line-node-outputs", type=int, default=0,
                    help="node-position outputs of MooringLine.fmu: 0 (default) or n_elements + 1")
+    b.add_argument("--no-compile", action="store_true",
+                   help="do not compile the FMUs' kernels now (else once per machine, kept for every later load)")
     b.set_defaults(run=_build_fmus)
 
     v = sub.add_parser("variables", help="print an FMU's variable table as Markdown")

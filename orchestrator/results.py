@@ -13,6 +13,9 @@ File ``<analysis>_<case>.h5`` (h5py), one per run:
   ``equilibrium_pitch_rad``, ``equilibrium_fairlead_tension_N``);
 * group ``wall_time``: attributes ``total_s`` (wall-clock s of the time loop) and ``<simulator>_s``
   per simulator (s spent in its steps, reads and writes; :attr:`.master.Master.wall_s`);
+* group ``startup_time``: attributes ``setup_s`` (the plan: equilibrium, parameters), ``load_s``
+  (instantiate and initialise every FMU, with any kernel compile the machine's cache lacks) and
+  ``initialize_s`` (the master's initial exchange), the wall-clock s before the time loop;
 * group ``statistics/<quantity>`` (``surge`` in m, ``line1_tension`` in kN) with the attributes
   ``unit``, ``mean``, ``std_wf``, ``std_lf``, ``std_total``, ``max``, ``min``, and
   ``statistics/`` attributes ``window`` and ``note``.
@@ -100,6 +103,8 @@ class StoredResults:
     statistics: dict = field(default_factory=dict)
     #: wall-clock seconds of the time loop ("total") and per simulator, as the file's wall_time group holds them
     wall_s: dict = field(default_factory=dict)
+    #: wall-clock seconds before the time loop (setup, load, initialize), the file's startup_time group
+    startup_s: dict = field(default_factory=dict)
 
 
 def quantity(results, name: str) -> np.ndarray:
@@ -252,6 +257,8 @@ def write_results_file(path, results, *, system_toml: str, system_path: str, ram
         g.attrs["note"] = note
         timing = f.require_group("wall_time")
         timing.attrs.update({f"{name}_s": float(seconds) for name, seconds in getattr(results, "wall_s", {}).items()})
+        startup = f.require_group("startup_time")
+        startup.attrs.update({f"{name}_s": float(s) for name, s in getattr(results, "startup_s", {}).items()})
         for name, values in stats.items():
             q = g.create_group(name)
             q.attrs["unit"] = QUANTITIES[name][0]
@@ -283,8 +290,9 @@ def read_results(path) -> StoredResults:
                 stats[name] = {k: _plain(v) for k, v in q.attrs.items()}
             stats["_window"] = _plain(f["statistics"].attrs["window"])
             stats["_note"] = _plain(f["statistics"].attrs["note"])
-        wall = {k[:-2]: float(v) for k, v in f["wall_time"].attrs.items()} if "wall_time" in f else {}
+        seconds = {group: {k[:-2]: float(v) for k, v in f[group].attrs.items()} if group in f else {}
+                   for group in ("wall_time", "startup_time")}
     return StoredResults(attrs["case"], attrs["analysis"], completed=bool(attrs["completed"]),
                          stopped_at_s=attrs.get("stopped_at_s"), ramp_s=float(attrs["ramp_s"]),
-                         system_toml=attrs["system_toml"], attrs=attrs, units=units, statistics=stats, wall_s=wall,
-                         **arrays)
+                         system_toml=attrs["system_toml"], attrs=attrs, units=units, statistics=stats,
+                         wall_s=seconds["wall_time"], startup_s=seconds["startup_time"], **arrays)

@@ -2,17 +2,20 @@
 
 :func:`run` runs one analysis of every case of a system file; :func:`paper` the spec's six runs
 (cases ``waves`` and ``waves_current`` x analyses ``quasi_static``, ``decoupled``, ``coupled``;
-the de-coupled run reuses the quasi-static motion of its case). Each case goes to its own
-process (``concurrent.futures.ProcessPoolExecutor``, ``workers`` at a time), which builds its
-FMUs into ``out/fmus/<case>/`` and runs its analyses in order, writing ``out/<analysis>_<case>.h5``
-(:mod:`.results`) per run.
+the de-coupled run reuses the quasi-static motion of its case). The FMUs are built once into
+``out/fmus/`` and their kernels compiled into the machine's cache if it lacks them (before any run
+starts, so no run is charged for it and the workers do not compile the same kernels at once);
+then each case goes to its own process (``concurrent.futures.ProcessPoolExecutor``, ``workers`` at
+a time), which runs its analyses in order, writing ``out/<analysis>_<case>.h5`` (:mod:`.results`)
+per run.
 
 Duration: ``duration_s`` is the length of the record after the ramp (that of the statistics),
 the system file's ``analysis.duration_s`` when None; each run simulates 0 <= t <= ramp_s +
 duration_s.
 
-Then, from the files: ``runs.csv`` (per run: completed or where it stopped, and the wall time
-per macro step in each FMU), ``statistics.csv`` (columns ``case, analysis, quantity, unit, mean,
+Then, from the files: ``runs.csv`` (per run: completed or where it stopped, its start-up apart
+from its stepping, and the wall time per macro step in each FMU), ``startup.csv`` (the study's
+one-time FMU build and kernel compile), ``statistics.csv`` (columns ``case, analysis, quantity, unit, mean,
 std_wf, std_lf, std_total, max, min``; surge in m, line-1 tension in kN), ``statistics.md`` (the
 same as Markdown tables, one per case, with the window and any note), the PNG figures (per case,
 drawn by the worker that ran it: time series of surge and of line-1 tension with the analyses
@@ -45,6 +48,7 @@ __all__ = ["EXAMPLE_SYSTEM", "Summary", "run", "paper", "write_statistics", "wri
 
 EXAMPLE_SYSTEM = Path(__file__).resolve().parent.parent / "examples" / "jip_spar.toml"
 PAPER_ANALYSES = ("quasi_static", "decoupled", "coupled")
+STARTUP_PARTS = ("setup", "load", "initialize")  # a run's start-up before its time loop, in runs.csv
 
 
 @dataclass
@@ -84,18 +88,40 @@ def _progress_bar(total: int, desc: str, position: int):
 
 
 def _build_fmus(fmu_dir: Path) -> None:
-    """Build the FMUs for one worker into ``fmu_dir``, in a child process with a clean sys.path.
+    """Build the FMUs into ``fmu_dir``, in a child process with a clean sys.path.
 
-    A worker started by multiprocessing inherits its parent's sys.path, which holds the extracted
-    resources of every FMU the parent has run (pythonfmu puts them first): there ``pythonfmu``
-    resolves to an FMU's bundled copy, which has no binaries, and the FMUs built would have none.
+    A process that has run an FMU has the extracted resources of that FMU on its sys.path (pythonfmu
+    puts them first): there ``pythonfmu`` resolves to an FMU's bundled copy, which has no binaries,
+    and the FMUs built would have none.
     """
     import subprocess
 
-    done = subprocess.run([sys.executable, "-m", "moorcosim.orchestrator.cli", "build-fmus", "--out", str(fmu_dir)],
-                          capture_output=True, text=True)
+    done = subprocess.run([sys.executable, "-m", "moorcosim.orchestrator.cli", "build-fmus", "--out", str(fmu_dir),
+                           "--no-compile"], capture_output=True, text=True)
     if done.returncode:
         raise RuntimeError(f"building the FMUs into {fmu_dir} failed:\n{done.stderr.strip()}")
+
+
+def _prepare_fmus(fmu_dir: Path) -> dict[str, float]:
+    """Build the FMUs into ``fmu_dir`` and compile any kernel the machine's cache lacks (a notice on
+    stderr says so); return the wall time in s of each ("build_fmus", "compile_kernels")."""
+    import time
+
+    from .build import compile_kernels
+
+    start = time.perf_counter()
+    _build_fmus(fmu_dir)
+    built = time.perf_counter()
+    compile_kernels(fmu_dir, log=lambda text: print(text, file=sys.stderr, flush=True))
+    return {"build_fmus": built - start, "compile_kernels": time.perf_counter() - built}
+
+
+def write_startup(out, startup: dict[str, float]) -> Path:
+    """``startup.csv``: the study's one-time start-up, ``step,wall_time_s`` (the FMU build, the
+    kernel compile: 0 when the machine's cache had them)."""
+    path = Path(out) / "startup.csv"
+    path.write_text("step,wall_time_s\n" + "".join(f"{k},{v:.3f}\n" for k, v in startup.items()))
+    return path
 
 
 def _ignore_sigint() -> None:
@@ -127,11 +153,7 @@ def _run_case(system_path, case, analyses, out, duration_s, position, progress, 
     total_s = a.ramp_s + duration
     out = Path(out)
     files, stopped = [], []
-    try:
-        fmu_dir = out / "fmus" / case
-        _build_fmus(fmu_dir)
-    except KeyboardInterrupt:
-        return files, [f"{case}: stopped by Ctrl-C before the first run (while building the FMUs)"]
+    fmu_dir = out / "fmus"  # built by _study
     motion = None
     todo = list(analyses)
     if "decoupled" in todo and "quasi_static" not in todo:
@@ -218,6 +240,12 @@ def _study(system_path, cases, analyses, out, duration_s, workers, progress=None
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     summary = Summary()
+    try:
+        startup = _prepare_fmus(out / "fmus")
+    except KeyboardInterrupt:
+        summary.stopped.append("stopped by Ctrl-C before the first run (while building the FMUs or compiling)")
+        return summary
+    summary.files.append(write_startup(out, startup))
     jobs = [(str(system_path), case, tuple(analyses), str(out), duration_s, i, None, engine)
             for i, case in enumerate(cases)]
     interrupted = False
@@ -370,7 +398,10 @@ def write_statistics(out, stored) -> list[Path]:
 def write_runs(out, stored) -> Path:
     """``runs.csv``: one row per run: whether it completed, where its record ends (s), why it stopped,
     its macro steps, the wall time of its time loop (s) and the wall time per macro step (ms) in
-    total, in each simulator and in the master's own bookkeeping (``master``)."""
+    total, in each simulator and in the master's own bookkeeping (``master``); then its start-up
+    before the loop (s): ``setup_s`` (equilibrium and parameters), ``load_s`` (instantiating and
+    initialising the FMUs, with any kernel compile) and ``initialize_s`` (the initial exchange). The
+    study's one-time FMU build and kernel compile are in ``startup.csv``."""
     import csv
 
     parts = list(dict.fromkeys(name for s in stored for name in s.wall_s if name != "total"))
@@ -378,7 +409,8 @@ def write_runs(out, stored) -> Path:
     with path.open("w", newline="") as f:
         w = csv.writer(f)
         w.writerow(["case", "analysis", "completed", "record_end_s", "stop_reason", "macro_steps", "wall_time_s",
-                    "ms_per_step"] + [f"{p}_ms_per_step" for p in parts] + ["master_ms_per_step"])
+                    "ms_per_step"] + [f"{p}_ms_per_step" for p in parts] + ["master_ms_per_step"]
+                   + [f"{p}_s" for p in STARTUP_PARTS])
         for s in _order(stored):
             steps = int(round(float(s.time_s[-1]) / float(s.attrs["macro_step_s"]))) if s.time_s.size else 0
             total = s.wall_s.get("total", math.nan)
@@ -387,7 +419,7 @@ def write_runs(out, stored) -> Path:
             w.writerow([s.case, s.analysis, s.completed, f"{float(s.time_s[-1]) if s.time_s.size else 0:g}",
                         "" if s.completed else s.attrs.get("stop_reason", ""), steps, f"{total:.3f}",
                         f"{1e3 * total / steps if steps else math.nan:.4f}"] + [f"{v:.4f}" for v in per_step]
-                       + [f"{rest:.4f}"])
+                       + [f"{rest:.4f}"] + [f"{s.startup_s.get(p, math.nan):.3f}" for p in STARTUP_PARTS])
     return path
 
 

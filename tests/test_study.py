@@ -88,6 +88,13 @@ def test_paper_writes_the_statistics_tables_static_curves_and_figures(paper_out)
         parts = [float(r[k]) for k in r if k.endswith("_ms_per_step") and r[k] != "nan"]
         # the parts (FMUs, master) add up to the loop's time per step
         assert sum(parts) == pytest.approx(float(r["ms_per_step"]), rel=1e-3) and min(parts) > 0
+        # start-up apart from stepping: each part measured, none of it inside the time loop's time
+        startup = [float(r[f"{k}_s"]) for k in ("setup", "load", "initialize")]
+        assert all(math.isfinite(v) and v > 0 for v in startup)
+    # the study's one-time build and compile, apart from every run
+    with (paper_out / "startup.csv").open() as f:
+        once = {row["step"]: float(row["wall_time_s"]) for row in csv.DictReader(f)}
+    assert set(once) == {"build_fmus", "compile_kernels"} and once["build_fmus"] > 0 and once["compile_kernels"] >= 0
     for name in ("tension_offset.csv", "restoring.csv", "tension_offset.png", "restoring.png"):
         assert (paper_out / "static" / name).stat().st_size > 0
     for case in ("waves", "waves_current"):

@@ -32,6 +32,12 @@ references) and write them in ``update_lazy_outputs(time_s)``: they are brought 
 when a ``get_real`` asks for one of them after the other outputs were evaluated (positions a
 master may not read every step).
 
+Compiled kernels. The first load of an FMU on a machine compiles its numba kernels (seconds to
+tens of seconds), kept for every later load wherever the FMU is unzipped (:mod:`.kernel_cache`);
+``kernel_set(parameters)`` names the set an instance uses, and while it is not yet compiled the
+FMU logs (and prints to stderr) a notice before it starts, and marks the set compiled after its
+first successful step.
+
 Direct feedthrough. With ``feedthrough = True`` (a memory-less FMU such as the wave field),
 outputs are evaluated when they are read, at the current time, whenever an input or the time
 changed since the last evaluation: a get after a set returns outputs consistent with the new
@@ -41,6 +47,7 @@ found in such an evaluation is logged at once and reported by the next ``fmi2DoS
 from __future__ import annotations
 
 import math
+import sys
 from typing import Any, ClassVar
 from xml.etree.ElementTree import Element, SubElement
 
@@ -49,6 +56,7 @@ from pythonfmu import DefaultExperiment, Fmi2Slave
 from pythonfmu.enums import Fmi2Causality, Fmi2Initial, Fmi2Status, Fmi2Variability
 from pythonfmu.variables import Boolean, Integer, Real, String
 
+from . import kernel_cache
 from .units import BASE_UNIT_EXPONENTS
 from .variables import VariableTable
 
@@ -84,6 +92,7 @@ class TableSlave(Fmi2Slave):
         self._initial_key = self._failed_key = None
         self._index_cache: dict = {}
         self._lazy_stale = False
+        self._kernels_pending: str | None = None  # a kernel set being compiled for the first time
         for vr, var in enumerate(table):
             if var.type == "Real":
                 self.real[vr] = var.default
@@ -103,6 +112,11 @@ class TableSlave(Fmi2Slave):
 
     def update_lazy_outputs(self, time_s: float) -> None:
         """Write the ``lazy_outputs`` for ``time_s`` into ``self.real`` (after :meth:`update_outputs`)."""
+
+    def kernel_set(self, parameters: dict[str, Any]) -> str:
+        """The name of the compiled-kernel set this instance uses (a key of
+        :data:`.kernel_cache.COMPILE_ESTIMATE_S`); the FMU's name unless a mode selects others."""
+        return self.table.fmu_name
 
     def get_physics_state(self) -> Any:
         """A copy of whatever the physics needs to resume from now (for fmi2GetFMUstate)."""
@@ -134,6 +148,7 @@ class TableSlave(Fmi2Slave):
             self._guard(self._evaluate_outputs)
             return
         parameters = {v.name: self.value(v.name) for v in self.table.select("parameter")}
+        self._announce_compiling(parameters)
         if self._guard(self.setup, parameters):
             self.initialized = True
             self._guard(self._evaluate_outputs)
@@ -150,6 +165,7 @@ class TableSlave(Fmi2Slave):
         if key == self._initial_key or key == self._failed_key:
             return
         parameters = {v.name: self.value(v.name) for v in self.table.select("parameter")}
+        self._announce_compiling(parameters)
         try:
             self.setup(parameters)
             self.update_outputs(self.time_s)
@@ -169,11 +185,14 @@ class TableSlave(Fmi2Slave):
             self.time_s = current_time + step_size
             if self.feedthrough:  # evaluated when read, with the inputs the master sets for the new time
                 self._inputs_changed = True
-                return True
-            self._evaluate_outputs()
+            else:
+                self._evaluate_outputs()
         except Exception as error:  # noqa: BLE001 - nothing may reach pythonfmu (fmi2Fatal)
             self._fail(error)
             return False
+        if self._kernels_pending is not None:
+            kernel_cache.mark_ready(self._kernels_pending)
+            self._kernels_pending = None
         return True
 
     def get_real(self, vrs):
@@ -256,6 +275,19 @@ class TableSlave(Fmi2Slave):
         self.set_physics_state(state["physics"])
 
     # -- internals ------------------------------------------------------------------------------
+    def _announce_compiling(self, parameters) -> None:
+        """The compile notice (module docstring, Compiled kernels), once per instance and set."""
+        try:
+            name = self.kernel_set(parameters)
+        except Exception:  # noqa: BLE001 - a bad parameter: setup reports it
+            return
+        if name == self._kernels_pending or kernel_cache.ready(name):
+            return
+        self._kernels_pending = name
+        notice = kernel_cache.compile_notice(name)
+        self.log(notice, Fmi2Status.warning)
+        print(notice, file=sys.stderr, flush=True)
+
     def _evaluate_outputs(self):
         self.update_outputs(self.time_s)
         outputs = self.real[self._real_output_vrs]  # a copy (fancy indexing)

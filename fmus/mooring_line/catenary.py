@@ -67,7 +67,7 @@ from dataclasses import dataclass, field
 from typing import NamedTuple
 
 import numpy as np
-from numba import njit
+from ..common.kernel_cache import njit
 from scipy.optimize import brentq
 
 from moorcosim.fmus.common.validation import InputError, check_finite, check_integer, check_positive, check_range

@@ -16,7 +16,7 @@ from dataclasses import dataclass
 import math
 
 import numpy as np
-from numba import njit
+from ..common.kernel_cache import njit
 
 from moorcosim.fmus.common.validation import InputError, check_finite, check_integer
 

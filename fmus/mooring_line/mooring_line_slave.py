@@ -48,6 +48,9 @@ class MooringLine(TableSlave):
             raise ValueError("MooringLine: the node position outputs must be contiguous")
         self.line = None
 
+    def kernel_set(self, parameters):
+        return f"MooringLine {parameters['mode']}"  # the catenary's kernels or the rod's
+
     def setup(self, parameters):
         inputs = {v.name: self.value(v.name) for v in self.table.select("input")}
         self.line = build_line({**parameters, **inputs}, self.water_nodes)

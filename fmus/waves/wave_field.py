@@ -43,7 +43,7 @@ import math
 from typing import NamedTuple
 
 import numpy as np
-from numba import njit
+from ..common.kernel_cache import njit
 
 from moorcosim.fmus.common.validation import InputError, check_finite, check_positive, check_range
 
