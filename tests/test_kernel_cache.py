@@ -105,3 +105,17 @@ def test_the_locator_serves_only_this_package(tmp_path):
     source = Path(kernel_cache.PACKAGE_DIR) / "waves" / "wave_field.py"
     locator = kernel_cache.PackageCacheLocator.from_function(outside, str(source))
     assert locator is not None and Path(locator.get_cache_path()) == kernel_cache.version_dir() / "waves.wave_field"
+
+
+def test_prune_keeps_the_current_version_and_the_most_recent_others(tmp_path, monkeypatch):
+    monkeypatch.setenv(kernel_cache.ROOT_ENV, str(tmp_path))
+    old = []
+    for k in range(4):  # four older versions, used one after the other
+        folder = tmp_path / f"{k:016x}" / "ready"
+        folder.mkdir(parents=True)
+        os.utime(folder, (1e9 + k, 1e9 + k))
+        old.append(folder.parent)
+    kernel_cache.version_dir().mkdir()
+    removed = kernel_cache.prune(keep=3)
+    assert sorted(removed) == old[:2]
+    assert sorted(p.name for p in tmp_path.iterdir()) == sorted([old[2].name, old[3].name, kernel_cache.version()])

@@ -43,6 +43,23 @@ def test_jonswap_continuous_integral_equals_hs2_over_16(hs, tp, gamma):
     assert m0 == pytest.approx(hs**2 / 16.0, rel=1e-6)
 
 
+@pytest.mark.parametrize("gamma", [1.0001, 1.5, 2.0, 3.3, 7.0, 20.0])
+def test_shape_integral_equals_scipy_quad(gamma):
+    """The normalising integral I(gamma) (our Gauss-Legendre rule) against adaptive quadrature."""
+    from moorcosim.fmus.waves.spectrum import _shape_integral
+
+    log_gamma = np.log(gamma)
+
+    def integrand(u):
+        s = (1.25 / u) ** 0.25
+        sigma = 0.07 if s <= 1.0 else 0.09
+        return np.exp(-u + log_gamma * np.exp(-((s - 1.0) ** 2) / (2.0 * sigma**2)))
+
+    high = integrate.quad(integrand, 0.0, 1.25, epsabs=0.0, epsrel=1e-13, limit=200)[0]
+    low = integrate.quad(integrand, 1.25, np.inf, epsabs=0.0, epsrel=1e-13, limit=200)[0]
+    assert _shape_integral(gamma) == pytest.approx(0.2 * (high + low), rel=1e-14)
+
+
 @pytest.mark.parametrize("gamma", [1.0, 2.0, 5.0])
 def test_jonswap_peak_at_omega_p(gamma):
     wp = 2.0 * np.pi / TP

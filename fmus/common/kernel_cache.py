@@ -20,6 +20,9 @@ any host) is reused by every later load, wherever the FMU was unzipped:
 Kernel modules take ``njit`` from here (it is numba's, with this locator installed first); the
 locator serves only files inside this package, so numba elsewhere in the process is untouched.
 
+Older versions' folders are removed when a kernel set is first compiled for a new one
+(:func:`prune`: all but the :data:`KEEP_VERSIONS` most recently used), so upgrades do not pile up.
+
 ``ready(name)`` / ``mark_ready(name)`` keep a marker per FMU and mode whose kernels have all been
 compiled once, so that an FMU can say when its first load will compile (:data:`COMPILE_ESTIMATE_S`).
 """
@@ -36,10 +39,11 @@ from numba.core.caching import _CacheLocator
 
 _CACHE_IMPL = getattr(caching, "CacheImpl", None) or caching._CacheImpl  # renamed in numba 0.6x
 
-__all__ = ["COMPILE_ESTIMATE_S", "cache_root", "version", "version_dir", "njit", "ready", "mark_ready",
+__all__ = ["COMPILE_ESTIMATE_S", "cache_root", "version", "version_dir", "njit", "ready", "mark_ready", "prune",
            "compile_notice"]
 
 ROOT_ENV = "MOORCOSIM_KERNEL_CACHE"
+KEEP_VERSIONS = 3  # version folders kept by prune(), the current one among them
 PACKAGE_DIR = Path(__file__).resolve().parents[1]  # this copy of moorcosim.fmus (installed, or an FMU's)
 
 #: first-ever compile time in s of each FMU's kernels, measured on a 2-core machine
@@ -127,13 +131,31 @@ def ready(name: str) -> bool:
 
 
 def mark_ready(name: str) -> None:
-    """Record that ``name``'s kernels are compiled (silently nothing where the cache is unwritable)."""
+    """Record that ``name``'s kernels are compiled (silently nothing where the cache is unwritable),
+    and :func:`prune` older versions."""
     try:
         path = _marker(name)
         path.parent.mkdir(parents=True, exist_ok=True)
         path.touch()
+        prune()
     except OSError:
         pass
+
+
+def prune(keep: int = KEEP_VERSIONS) -> list[Path]:
+    """Remove all but the ``keep`` most recently used version folders (by their ``ready`` marker
+    folder's modification time), never the current one; return those removed."""
+    import shutil
+
+    root = cache_root()
+    current = version_dir()
+    folders = [p for p in root.iterdir() if p.is_dir() and len(p.name) == 16 and p != current]
+    folders.sort(key=lambda p: (p / "ready").stat().st_mtime if (p / "ready").exists() else p.stat().st_mtime,
+                 reverse=True)
+    removed = folders[max(0, keep - 1):]
+    for folder in removed:
+        shutil.rmtree(folder, ignore_errors=True)
+    return removed
 
 
 def compile_notice(name: str) -> str:

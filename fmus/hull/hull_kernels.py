@@ -31,7 +31,8 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from ..common.kernel_cache import njit
+
+from moorcosim.fmus.common.kernel_cache import njit
 
 OK, TILTED, DRY, ON_SEABED, BAD_INPUT, NON_FINITE = 0, 1, 2, 3, 4, 5
 (KEEL_S, RADIUS, MIN_COS_TILT, C_DRAG, C_INERTIA, RHO_G_AREA, MA, RHO_G_INERTIA, RHO_G, AREA, A33,

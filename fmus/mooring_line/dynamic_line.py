@@ -16,8 +16,8 @@ from dataclasses import dataclass
 import math
 
 import numpy as np
-from ..common.kernel_cache import njit
 
+from moorcosim.fmus.common.kernel_cache import njit
 from moorcosim.fmus.common.validation import InputError, check_finite, check_integer
 
 from .rod_element import GAUSS_XI

@@ -27,7 +27,8 @@ constraint. Statics, without mass, uses LAPACK's pivoting band solver instead.
 from __future__ import annotations
 
 import numpy as np
-from ..common.kernel_cache import njit
+
+from moorcosim.fmus.common.kernel_cache import njit
 
 # element-local positions of U_1..U_4 (3 entries each) and of the three multipliers
 _U_OFFSETS = np.array([0, 3, 8, 11])

@@ -42,7 +42,8 @@ plain trapezoidal rule.
 from __future__ import annotations
 
 import numpy as np
-from ..common.kernel_cache import njit
+
+from moorcosim.fmus.common.kernel_cache import njit
 
 from .rod_kernels import BAND, FAST, assemble_residual, assemble_with_jacobian, band_lu, band_solve
 

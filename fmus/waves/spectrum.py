@@ -12,8 +12,10 @@ m0 = int_0^inf S d omega = Hs^2 / 16 (Hs = 4 sqrt(m0)).  With s = omega/omega_p 
     int_0^inf omega_p^4 omega^-5 exp(-5/4 (omega_p/omega)^4) gamma^r d omega
         = I(gamma) = 1/5 int_0^inf e^-u gamma^r(s(u)) du,
 
-a smooth, bounded integrand that ``scipy.integrate.quad`` evaluates to ~1e-13 relative (split at the
-peak u = 5/4, where sigma changes).  I(1) = 1/5, so gamma = 1 gives the Pierson-Moskowitz spectrum
+a smooth, bounded integrand, evaluated by a composite 10-point Gauss-Legendre rule split at the
+peak u = 5/4, where sigma changes (within 1e-14 of ``scipy.integrate.quad`` at 1e-13, tested;
+ours because an FMU imports this module at every load and ``scipy.integrate`` took 0.5 s to
+import).  I(1) = 1/5, so gamma = 1 gives the Pierson-Moskowitz spectrum
 S = 5/16 Hs^2 omega_p^4 omega^-5 exp(-5/4 (omega_p/omega)^4).  This replaces the approximate
 A_gamma = 1 - 0.287 ln(gamma) of DNV-RP-C205 (error up to ~1 %) by the exact value.
 
@@ -26,7 +28,6 @@ from __future__ import annotations
 from functools import lru_cache
 
 import numpy as np
-from scipy import integrate
 
 from moorcosim.fmus.common.validation import InputError, check_positive, check_range
 
@@ -59,20 +60,22 @@ def _log_shape(s: np.ndarray, gamma: float) -> np.ndarray:
 
 @lru_cache(maxsize=64)
 def _shape_integral(gamma: float) -> float:
-    """I(gamma) = int_0^inf s^-5 exp(-5/4 s^-4) gamma^r(s) ds (module docstring), by quad in u."""
+    """I(gamma) = int_0^inf s^-5 exp(-5/4 s^-4) gamma^r(s) ds (module docstring), in u.
+
+    Composite 10-point Gauss-Legendre in panels of width 0.025 up to u = 10 (the peak factor
+    gamma^r varies over about 0.35 in u), then 0.5 up to u = 60, beyond which the integrand,
+    below gamma e^-u, adds less than 1e-24 to I >= 0.2.
+    """
     if gamma == 1.0:
         return 0.2
     log_gamma = np.log(gamma)
-
-    def integrand(u: float) -> float:
-        s = (1.25 / u) ** 0.25
-        sigma = _SIGMA_LOW if s <= 1.0 else _SIGMA_HIGH
-        return np.exp(-u + log_gamma * np.exp(-((s - 1.0) ** 2) / (2.0 * sigma**2)))
-
-    # u in (0, 5/4): s > 1 (high-frequency side); u > 5/4: s < 1.  Integrand <= gamma e^-u.
-    high, _ = integrate.quad(integrand, 0.0, 1.25, epsabs=0.0, epsrel=1e-13, limit=200)
-    low, _ = integrate.quad(integrand, 1.25, np.inf, epsabs=0.0, epsrel=1e-13, limit=200)
-    return 0.2 * (high + low)
+    edges = np.concatenate([np.linspace(0.0, 10.0, 401), np.linspace(10.5, 60.0, 100)])  # 1.25 is an edge
+    half = 0.5 * np.diff(edges)
+    u = (edges[:-1] + half)[:, None] + half[:, None] * _GL_X[None, :]
+    s = (1.25 / u) ** 0.25
+    sigma = np.where(s <= 1.0, _SIGMA_LOW, _SIGMA_HIGH)
+    integrand = np.exp(-u + log_gamma * np.exp(-((s - 1.0) ** 2) / (2.0 * sigma**2)))
+    return float(0.2 * np.sum(half * (integrand @ _GL_W)))
 
 
 def jonswap(omega_rad_s, hs_m, tp_s, gamma):

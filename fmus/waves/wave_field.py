@@ -43,8 +43,8 @@ import math
 from typing import NamedTuple
 
 import numpy as np
-from ..common.kernel_cache import njit
 
+from moorcosim.fmus.common.kernel_cache import njit
 from moorcosim.fmus.common.validation import InputError, check_finite, check_positive, check_range
 
 from .components import WaveComponents
