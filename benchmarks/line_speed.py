@@ -1,6 +1,15 @@
 """Speed of the dynamic line: ours through MooringLine.fmu in FMPy against MoorDyn's Python API.
 
-Run by hand: ``python benchmarks/line_speed.py [--duration 10800] [--scaling-duration 600]``.
+Run by hand: ``python benchmarks/line_speed.py [--duration 10800] [--scaling-duration 600]
+[--load-duration 400]``.
+
+First, counting from the load: each side in a new Python process, from the start of its load to
+the end of a ``--load-duration`` s run (default 400 s) of the four lines: ours loads four
+MooringLine.fmu instances in FMPy (each from a fresh unzip, with the kernels in the machine's
+cache: the FMUs are built, and their kernels compiled, before any timing), MoorDyn creates four
+systems and solves their static shapes (MoorDynPrescribedLine); then both step as below. The
+time to start Python and import FMPy or MoorDyn's module is not counted. The ratio ours / MoorDyn
+is the issue's "line speed" (target <= 0.5).
 
 The four reference lines (``shared/spec/jip-spar-case.md``) follow a prescribed fairlead motion
 for ``--duration`` seconds: the spar translates in surge by a 2 m, 14 s wave-frequency motion on
@@ -13,20 +22,18 @@ wall time per simulated second per line and the ratio ours / MoorDyn. Then the w
 line (the library, no FMU) for 10, 20, 40 and 80 elements, which should grow linearly.
 """
 import argparse
+import json
+import subprocess
+import sys
 import tempfile
 import time
 from pathlib import Path
 
 import numpy as np
 
+# only light imports here: a child process timed from the load must not have the physics imported
 from moorcosim.fmus.common import reference_case as ref
-from moorcosim.fmus.mooring_line.dynamic_line import DynamicLine
-from moorcosim.fmus.mooring_line.interface import reference_anchor
-from moorcosim.fmus.mooring_line.line_type import reference_line_type
-from moorcosim.fmus.mooring_line.rod_line import RodLine, Seabed
-from moorcosim.orchestrator.build import build_fmus
 from moorcosim.orchestrator.fmu_hosts import FmpyHost
-from moorcosim.orchestrator.peers import MoorDynPrescribedLine
 
 MACRO_S = 0.1
 
@@ -41,11 +48,23 @@ def fairleads(t_s: float) -> np.ndarray:
     return np.array([ref.fairlead_at_rest(i) for i in range(1, 5)]) + offset(t_s)
 
 
-def run_ours(fmu: Path, duration_s: float) -> tuple[float, np.ndarray]:
-    hosts = [FmpyHost(fmu, {"mode": "dynamic", "anchor_x": reference_anchor(i)[0],
-                            "anchor_y": reference_anchor(i)[1], "fairlead_x": ref.fairlead_at_rest(i)[0],
-                            "fairlead_y": ref.fairlead_at_rest(i)[1]}, instance_name=f"line{i}")
-             for i in range(1, 5)]
+def reference_anchors() -> list:
+    """The four reference anchors (3,) each, m (solved from the pretension: imports the physics)."""
+    from moorcosim.fmus.mooring_line.interface import reference_anchor
+
+    return [list(reference_anchor(i)) for i in range(1, 5)]
+
+
+def load_ours(fmu: Path, anchors: list) -> list:
+    """Four MooringLine.fmu instances in FMPy (dynamic, the reference lines), each from a fresh unzip."""
+    return [FmpyHost(fmu, {"mode": "dynamic", "anchor_x": anchors[i - 1][0], "anchor_y": anchors[i - 1][1],
+                           "fairlead_x": ref.fairlead_at_rest(i)[0], "fairlead_y": ref.fairlead_at_rest(i)[1]},
+                     instance_name=f"line{i}")
+            for i in range(1, 5)]
+
+
+def run_ours(fmu: Path, duration_s: float, hosts: list | None = None) -> tuple[float, np.ndarray]:
+    hosts = hosts or load_ours(fmu, reference_anchors())
     vin = [h.real_references([f"fairlead_{a}" for a in "xyz"] + [f"fairlead_v{a}" for a in "xyz"]) for h in hosts]
     vout = [h.real_references(["fairlead_tension"]) for h in hosts]
     steps = int(round(duration_s / MACRO_S))
@@ -65,9 +84,16 @@ def run_ours(fmu: Path, duration_s: float) -> tuple[float, np.ndarray]:
     return wall, tension
 
 
-def run_moordyn(duration_s: float, coupling_s: float = 0.025) -> tuple[float, np.ndarray]:
-    lines = [MoorDynPrescribedLine(np.array(reference_anchor(i)), np.array(ref.fairlead_at_rest(i)), n_segments=20,
-                                   dtM_s=0.005, scheme="RK2") for i in range(1, 5)]
+def load_moordyn(anchors: list) -> list:
+    """Four MoorDyn lines (20 segments, RK2, dtM 0.005 s) at their static shapes."""
+    from moorcosim.orchestrator.peers import MoorDynPrescribedLine
+
+    return [MoorDynPrescribedLine(np.array(anchors[i - 1]), np.array(ref.fairlead_at_rest(i)), n_segments=20,
+                                  dtM_s=0.005, scheme="RK2") for i in range(1, 5)]
+
+
+def run_moordyn(duration_s: float, coupling_s: float = 0.025, lines: list | None = None) -> tuple[float, np.ndarray]:
+    lines = lines or load_moordyn(reference_anchors())
     steps = int(round(duration_s / coupling_s))
     per_macro = int(round(MACRO_S / coupling_s))
     tension = np.zeros((steps // per_macro, 4))
@@ -88,6 +114,11 @@ def run_moordyn(duration_s: float, coupling_s: float = 0.025) -> tuple[float, np
 
 
 def run_library(n_elements: int, duration_s: float) -> float:
+    from moorcosim.fmus.mooring_line.dynamic_line import DynamicLine
+    from moorcosim.fmus.mooring_line.interface import reference_anchor
+    from moorcosim.fmus.mooring_line.line_type import reference_line_type
+    from moorcosim.fmus.mooring_line.rod_line import RodLine, Seabed
+
     rod = RodLine(reference_line_type(), n_elements, reference_anchor(1), ref.WATER_DENSITY_KG_M3, ref.GRAVITY_M_S2,
                   Seabed(-ref.WATER_DEPTH_M, ref.SEABED_STIFFNESS_N_M2, ref.SEABED_DAMPING_N_S_M2))
     line = DynamicLine(rod, fairleads(0.0)[0], 0.025)
@@ -101,14 +132,57 @@ def run_library(n_elements: int, duration_s: float) -> float:
     return time.perf_counter() - start
 
 
+def from_load_s(side: str, fmu: Path, duration_s: float, anchors: list) -> dict:
+    """In this (new) process: wall time in s from the start of the load to the end of the run."""
+    if side == "moordyn":
+        import moordyn  # noqa: F401  the module's import is not counted (nor is fmpy's)
+    start = time.perf_counter()
+    if side == "ours":
+        hosts = load_ours(fmu, anchors)
+        loaded = time.perf_counter()
+        run_ours(fmu, duration_s, hosts)
+    else:
+        lines = load_moordyn(anchors)
+        loaded = time.perf_counter()
+        run_moordyn(duration_s, lines=lines)
+    end = time.perf_counter()
+    return {"load": loaded - start, "run": end - loaded, "total": end - start}
+
+
+def from_load_in_new_process(side: str, fmu: Path, duration_s: float) -> dict:
+    done = subprocess.run([sys.executable, __file__, "--child", side, "--fmu", str(fmu), "--load-duration",
+                           str(duration_s), "--anchors", json.dumps(reference_anchors())], capture_output=True,
+                          text=True)
+    if done.returncode:
+        raise RuntimeError(f"{side} failed:\n{done.stderr[-2000:]}")
+    return json.loads(done.stdout.strip().splitlines()[-1])
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--duration", type=float, default=10800.0, help="simulated time, s (default 3 h)")
     parser.add_argument("--scaling-duration", type=float, default=600.0, help="simulated time per element count")
+    parser.add_argument("--load-duration", type=float, default=400.0, help="the run counted from the load, s")
+    parser.add_argument("--child", choices=("ours", "moordyn"), help=argparse.SUPPRESS)
+    parser.add_argument("--fmu", type=Path, help=argparse.SUPPRESS)
+    parser.add_argument("--anchors", type=json.loads, help=argparse.SUPPRESS)
     args = parser.parse_args()
+    if args.child:
+        print(json.dumps(from_load_s(args.child, args.fmu, args.load_duration, args.anchors)))
+        return
+    from moorcosim.orchestrator.build import build_fmus, compile_kernels
+
     with tempfile.TemporaryDirectory() as tmp:
         fmu = [p for p in build_fmus(tmp) if p.name == "MooringLine.fmu"][0]
-        run_ours(fmu, 1.0)  # warm up (compilation, imports)
+        compile_kernels(tmp)  # into the machine's cache, if it lacks them
+        run_ours(fmu, 1.0)  # warm up this process (imports)
+        print(f"4 lines, {args.load_duration:.0f} s of prescribed motion, each side in a new process, from its load:")
+        print("| | load s | run s | load and run s |\n|---|---|---|---|")
+        timed = {}
+        for side, label in (("ours", "ours (MooringLine.fmu in FMPy)"), ("moordyn", "MoorDyn (Python API)")):
+            timed[side] = t = from_load_in_new_process(side, fmu, args.load_duration)
+            print(f"| {label} | {t['load']:.2f} | {t['run']:.2f} | {t['total']:.2f} |", flush=True)
+        print(f"ratio ours / MoorDyn, from the load: {timed['ours']['total'] / timed['moordyn']['total']:.2f}\n")
         ours_wall, ours_tension = run_ours(fmu, args.duration)
     md_wall, md_tension = run_moordyn(args.duration)
     per_line = lambda wall: wall / args.duration / 4 * 1e3  # noqa: E731  ms per simulated s per line
