@@ -165,12 +165,13 @@ def parser() -> argparse.ArgumentParser:
     r.add_argument("--out", required=True, help="output folder")
     r.add_argument("--duration", type=float, help=duration_help)
     r.add_argument("--workers", type=int, default=2, help="cases run in parallel processes (default 2)")
-    r.add_argument("--engine", choices=["builtin", "libcosim"], default="builtin",
+    r.add_argument("--engine", choices=["builtin", "libcosim", "ecos"], default="builtin",
                    help="builtin: the Gauss-Seidel master in FMPy (default); libcosim: export the case "
-                        "(out/export/<analysis>_<case>/) and run it in OSP's libcosim (fixed-step, Jacobi)")
+                        "(out/export/<analysis>_<case>/) and run it in OSP's libcosim (fixed-step, Jacobi); "
+                        "ecos: the same export's SSP package in ecos (fixed-step, Jacobi)")
     r.add_argument("--libcosim-source", choices=["osp", "ssp"], default="osp",
                    help="with --engine libcosim: load the OspSystemStructure.xml (default) or the SSP package")
-    r.add_argument("--export-dir", help="with --engine libcosim: run the export already in this folder (written by "
+    r.add_argument("--export-dir", help="with --engine libcosim or ecos: run the export already in this folder (written by "
                                         "`moorcosim export`, one <analysis>_<case> folder per case) instead")
     r.set_defaults(run=_run)
 

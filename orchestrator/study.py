@@ -187,6 +187,12 @@ def _run_case(system_path, case, analyses, out, duration_s, position, progress, 
                 r = run_in_libcosim(system, case, analysis, total_s, fmu_dir, export_root / f"{analysis}_{case}",
                                     source=engine[1], existing=engine[2] is not None, progress=step,
                                     sink=stream.append)
+            elif engine[0] == "ecos":  # the SSP package of the export, as for libcosim
+                from .ecos_engine import run_in_ecos
+
+                export_root = Path(engine[2]) if engine[2] else out / "export"
+                r = run_in_ecos(system, case, analysis, total_s, fmu_dir, export_root / f"{analysis}_{case}",
+                                existing=engine[2] is not None, progress=step, sink=stream.append)
             else:
                 r = run_analysis(system, case, analysis, total_s, fmu_dir,
                                  motion=motion if analysis == "decoupled" else None, progress=step,
@@ -301,26 +307,31 @@ def _static(out: Path) -> list[Path]:
     return write_static_curves(out / "static")
 
 
-ENGINES = ("builtin", "libcosim")
+ENGINES = ("builtin", "libcosim", "ecos")
 
 
 def _check_engine(engine, analyses) -> None:
     name, source, export_dir = engine
     if name not in ENGINES:
         raise ValueError(f"engine = {name!r} is out of range: must be one of {', '.join(ENGINES)}")
-    if name == "libcosim":
-        from .libcosim_engine import SOURCES, require_libcosimpy
+    if name in ("libcosim", "ecos"):
+        if name == "libcosim":
+            from .libcosim_engine import SOURCES, require_libcosimpy
 
-        require_libcosimpy()
-        if source not in SOURCES:
-            raise ValueError(f"libcosim source = {source!r} is out of range: must be one of {', '.join(SOURCES)}")
+            require_libcosimpy()
+            if source not in SOURCES:
+                raise ValueError(f"libcosim source = {source!r} is out of range: must be one of {', '.join(SOURCES)}")
+        else:
+            from .ecos_engine import import_ecospy
+
+            import_ecospy()  # ValueError with the install command when it is missing
         if "decoupled" in analyses:
-            raise ValueError("analysis = 'decoupled' is out of range for engine = 'libcosim': its fairlead motion is "
+            raise ValueError(f"analysis = 'decoupled' is out of range for engine = {name!r}: its fairlead motion is "
                              "a recorded playback, not an FMU; use quasi_static or coupled")
         if export_dir is not None and not Path(export_dir).is_dir():
             raise ValueError(f"export folder {str(export_dir)!r} not found: write it with `moorcosim export`")
     elif export_dir is not None:
-        raise ValueError("an export folder is only read with engine = 'libcosim'")
+        raise ValueError("an export folder is only read with engine = 'libcosim' or 'ecos'")
 
 
 def run(system_path, analysis: str, out, duration_s: float | None = None, *, workers: int = 2,
@@ -330,7 +341,8 @@ def run(system_path, analysis: str, out, duration_s: float | None = None, *, wor
     ``engine``: ``"builtin"`` (the master of :mod:`.master` in FMPy) or ``"libcosim"`` (each case
     exported to ``out/export/<analysis>_<case>/`` and run there in libcosim from its OSP file or,
     with ``libcosim_source="ssp"``, its SSP package; with ``export_dir``, the export already in
-    ``export_dir/<analysis>_<case>/`` is run instead; :mod:`.libcosim_engine`). Same files either way."""
+    ``export_dir/<analysis>_<case>/`` is run instead; :mod:`.libcosim_engine`) or ``"ecos"`` (the same
+    export's SSP package in ecos, :mod:`.ecos_engine`). Same files either way."""
     return _study(system_path, None, (analysis,), out, duration_s, workers, progress,
                   engine=(engine, libcosim_source, None if export_dir is None else str(export_dir)))
 
