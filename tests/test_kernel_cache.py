@@ -93,6 +93,23 @@ def test_compile_kernels_skips_what_the_cache_has(fmu_dir, monkeypatch, tmp_path
     timings = load_in_new_process(fmu_dir / "MooringLine.fmu", "quasi_static", steps=2)
     assert timings["total"] < compiled[name]
     assert _cache_files(kernel_cache.version_dir()) == before
+    # another host, which unzips the FMU its own way: libcosim, in a new process
+    done = subprocess.run([sys.executable, "-c", _LIBCOSIM, str(fmu_dir / "MooringLine.fmu")], capture_output=True,
+                          text=True, env=os.environ.copy())
+    assert done.returncode == 0 and "tension" in done.stdout, done.stderr
+    assert "compiling" not in done.stderr
+    assert _cache_files(kernel_cache.version_dir()) == before
+
+
+# MooringLine.fmu (quasi-static) in libcosim: two steps, print the fairlead tension
+_LIBCOSIM = r"""
+import sys
+from moorcosim.orchestrator.fmu_hosts import LibcosimHost
+host = LibcosimHost(sys.argv[1], {"mode": "quasi_static"})
+host.step(); host.step()
+print("tension", host.get_real(["fairlead_tension"])[0])
+host.close()
+"""
 
 
 def test_the_locator_serves_only_this_package(tmp_path):
