@@ -50,7 +50,7 @@ import numpy as np
 
 from .analyses import Results
 from .export import SSP_NAMESPACES, Export
-from .libcosim_engine import open_export, recorded_variables
+from .libcosim_engine import open_export, recorded_variables, to_sink
 
 __all__ = ["INSTALL", "SspSystem", "import_ecospy", "read_ssp", "run_export_ecos", "run_in_ecos", "tbb_library"]
 
@@ -196,9 +196,7 @@ def run_export_ecos(export: Export, progress=None, sink=None, *, log_level: str 
         nonlocal sent
         if sink is not None:
             for k in range(sent, upto):
-                row = values[k]
-                sink(k, k * h, row[0], row[1], row[2], row[3 + 3 * n_lines:],
-                     row[3:3 + 3 * n_lines].reshape(n_lines, 3))
+                to_sink(sink, k, h, values[k], n_lines)
         sent = upto
 
     with tempfile.TemporaryDirectory(prefix="moorcosim_ecos_") as tmp, zipfile.ZipFile(export.ssp_file) as package:

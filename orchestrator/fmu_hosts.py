@@ -18,7 +18,6 @@ accumulates over a long run.
 """
 from __future__ import annotations
 
-import ctypes
 from pathlib import Path
 from typing import Any, Sequence
 

@@ -41,7 +41,8 @@ from .analyses import Results
 from .export import SSP_NAMESPACES, Export
 from .fmu_hosts import FmuStepError
 
-__all__ = ["SOURCES", "require_libcosimpy", "open_export", "run_export", "run_in_libcosim", "recorded_variables"]
+__all__ = ["SOURCES", "require_libcosimpy", "open_export", "run_export", "run_in_libcosim", "recorded_variables",
+           "to_sink"]
 
 SOURCES = ("osp", "ssp")
 AXES = "xyz"
@@ -61,6 +62,13 @@ def recorded_variables(plan) -> list[tuple[str, str]]:
     lines = plan.line_names
     hull = ["surge", "heave", "pitch"] + [f"fairlead{j}_{a}" for j in range(1, len(lines) + 1) for a in AXES]
     return [("hull", v) for v in hull] + [(name, "fairlead_tension") for name in lines]
+
+
+def to_sink(sink, k: int, h: float, row: np.ndarray, n_lines: int) -> None:
+    """Pass sample k (a row of :func:`recorded_variables`' values) to ``sink`` as
+    :func:`.analyses.run_plan` does: ``sink(k, k h, surge_m, heave_m, pitch_rad, tension_N (n_lines,),
+    fairlead_m (n_lines, 3))``."""
+    sink(k, k * h, row[0], row[1], row[2], row[3 + 3 * n_lines:], row[3:3 + 3 * n_lines].reshape(n_lines, 3))
 
 
 def open_export(folder, plan) -> Export:
@@ -247,9 +255,7 @@ def run_export(export: Export, source: str = "osp", progress=None, sink=None, *,
         blocks.append(block)
         if sink is not None:
             for i, row in enumerate(block):
-                k = sent + i
-                sink(k, k * h, row[0], row[1], row[2], row[3 + 3 * n_lines:],
-                     row[3:3 + 3 * n_lines].reshape(n_lines, 3))
+                to_sink(sink, sent + i, h, row, n_lines)
         sent = upto
 
     done, stop_reason, stopped_by, in_libcosim = 0, None, None, 0.0

@@ -16,3 +16,25 @@ def fmu_dir(tmp_path_factory):
     subprocess.run([sys.executable, "-m", "moorcosim.orchestrator.cli", "build-fmus", "--out", str(out)], check=True,
                    capture_output=True)
     return out
+
+
+@pytest.fixture(scope="session")
+def coupled_exports(fmu_dir, tmp_path_factory):
+    """The exported coupled analysis of the short runs (tests/cosim_cases.py): (case, h) -> Export."""
+    from cosim_cases import DURATION_S, EXPORTED, short
+
+    from moorcosim.orchestrator.analyses import plan_analysis
+    from moorcosim.orchestrator.export import export_plan
+
+    root = tmp_path_factory.mktemp("exports")
+    return {(case, h): export_plan(plan_analysis(short(h), case, "coupled", DURATION_S, fmu_dir), fmu_dir,
+                                   root / f"{case}_{h:g}")
+            for case, h in EXPORTED}
+
+
+@pytest.fixture(scope="session")
+def builtin_runs(coupled_exports, fmu_dir):
+    """h -> the built-in (Gauss-Seidel) master's run of the exported waves case."""
+    from cosim_cases import H_S, builtin
+
+    return {h: builtin(coupled_exports[("waves", h)].plan, fmu_dir) for h in (H_S, H_S / 2)}

@@ -22,60 +22,32 @@ import subprocess
 import sys
 import textwrap
 import zipfile
-from pathlib import Path
 
 import numpy as np
 import pytest
 
-from moorcosim.orchestrator.analyses import plan_analysis, run_plan
+from cosim_cases import DURATION_S, H_S, RAMP_S, builtin, every_other
+
 from moorcosim.orchestrator.ecos_engine import read_ssp, run_export_ecos
-from moorcosim.orchestrator.export import export_plan, fixed_step_plan
-from moorcosim.orchestrator.fmu_hosts import FmpyHost
+from moorcosim.orchestrator.export import fixed_step_plan
 from moorcosim.orchestrator.results import run_statistics
-from moorcosim.orchestrator.system_file import load_system
-
-ROOT = Path(__file__).resolve().parent.parent
-SYSTEM = load_system(ROOT / "examples" / "jip_spar.toml")
-RAMP_S, DURATION_S, H_S = 5.0, 20.0, 0.1
-
-
-def short(h_s: float = H_S):
-    return dataclasses.replace(SYSTEM, analysis=dataclasses.replace(SYSTEM.analysis, ramp_s=RAMP_S, macro_step_s=h_s))
-
-
-def builtin(plan, fmu_dir):
-    sims = {i.name: FmpyHost(fmu_dir / i.fmu, i.parameters, instance_name=i.name) for i in plan.instances}
-    try:
-        return run_plan(plan, sims)
-    finally:
-        for sim in sims.values():
-            sim.close()
 
 
 @pytest.fixture(scope="module")
-def exports(fmu_dir, tmp_path_factory):
+def exports(coupled_exports):
     """The exported coupled analysis: (case, h) -> Export."""
-    root = tmp_path_factory.mktemp("ecos_exports")
-    out = {}
-    for case, h in (("waves", H_S), ("waves_current", H_S), ("waves", H_S / 2)):
-        plan = plan_analysis(short(h), case, "coupled", DURATION_S, fmu_dir)
-        out[(case, h)] = export_plan(plan, fmu_dir, root / f"{case}_{h:g}")
-    return out
+    return coupled_exports
 
 
 @pytest.fixture(scope="module")
-def runs(exports, fmu_dir):
+def runs(exports, builtin_runs):
     """(engine, h) -> Results of the waves case: ecos and the built-in Gauss-Seidel master."""
     out = {}
     for h in (H_S, H_S / 2):
         export = exports[("waves", h)]
         out[("ecos", h)] = run_export_ecos(export)
-        out[("builtin", h)] = builtin(export.plan, fmu_dir)
+        out[("builtin", h)] = builtin_runs[h]
     return out
-
-
-def every_other(x, h):
-    return x[::int(round(H_S / h))]
 
 
 # ------------------------------------------------------------------------------ the same computation

@@ -17,65 +17,40 @@ What is compared with what:
   each side from runs made here (docs/fmu-reuse.md explains where the difference comes from).
 """
 import csv
-import dataclasses
 import shutil
-from pathlib import Path
 
 import h5py
 import numpy as np
 import pytest
 
-from moorcosim.orchestrator.analyses import plan_analysis, run_plan
+from cosim_cases import DURATION_S, H_S, RAMP_S, ROOT, builtin, every_other, short
+
+from moorcosim.orchestrator.analyses import plan_analysis
 from moorcosim.orchestrator.cli import main
-from moorcosim.orchestrator.export import export_plan, fixed_step_plan
-from moorcosim.orchestrator.fmu_hosts import FmpyHost, FmuStepError
+from moorcosim.orchestrator.export import fixed_step_plan
+from moorcosim.orchestrator.fmu_hosts import FmuStepError
 from moorcosim.orchestrator.libcosim_engine import open_export, run_export
 from moorcosim.orchestrator.results import run_statistics
-from moorcosim.orchestrator.system_file import load_system
 
-ROOT = Path(__file__).resolve().parent.parent
-SYSTEM = load_system(ROOT / "examples" / "jip_spar.toml")
-RAMP_S, DURATION_S, H_S = 5.0, 20.0, 0.1
+
 SERIES = ("surge_m", "heave_m", "pitch_rad", "fairlead_tension_N", "fairlead_m")
 
 
-def short(h_s: float = H_S):
-    return dataclasses.replace(SYSTEM, analysis=dataclasses.replace(SYSTEM.analysis, ramp_s=RAMP_S, macro_step_s=h_s))
-
-
-def builtin(plan, fmu_dir):
-    sims = {i.name: FmpyHost(fmu_dir / i.fmu, i.parameters, instance_name=i.name) for i in plan.instances}
-    try:
-        return run_plan(plan, sims)
-    finally:
-        for sim in sims.values():
-            sim.close()
-
-
 @pytest.fixture(scope="module")
-def exports(fmu_dir, tmp_path_factory):
+def exports(coupled_exports):
     """The exported coupled analysis: (case, h) -> Export."""
-    root = tmp_path_factory.mktemp("exports")
-    out = {}
-    for case, h in (("waves", H_S), ("waves_current", H_S), ("waves", H_S / 2)):
-        plan = plan_analysis(short(h), case, "coupled", DURATION_S, fmu_dir)
-        out[(case, h)] = export_plan(plan, fmu_dir, root / f"{case}_{h:g}")
-    return out
+    return coupled_exports
 
 
 @pytest.fixture(scope="module")
-def runs(exports, fmu_dir):
-    """(engine, h) -> Results of the waves case: libcosim (OSP) and the built-in Gauss-Seidel master."""
+def runs(exports, builtin_runs):
+    """(engine, h) -> Results of the waves case: libcosim and the built-in Gauss-Seidel master."""
     out = {}
     for h in (H_S, H_S / 2):
         export = exports[("waves", h)]
         out[("libcosim", h)] = run_export(export, "osp")
-        out[("builtin", h)] = builtin(export.plan, fmu_dir)
+        out[("builtin", h)] = builtin_runs[h]
     return out
-
-
-def every_other(x, h):
-    return x[::int(round(H_S / h))]
 
 
 # ------------------------------------------------------------------------------ the same computation
@@ -205,9 +180,9 @@ def test_run_with_engine_libcosim_writes_the_same_files_as_the_built_in_engine(t
 
 
 @pytest.mark.parametrize("arguments, message", [
-    (["--engine", "foo"], "invalid choice: 'foo' (choose from 'builtin', 'libcosim')"),
+    (["--engine", "foo"], "invalid choice: 'foo' (choose from 'builtin', 'libcosim', 'ecos')"),
     (["--engine", "libcosim", "--export-dir", "no/such/export"], "export folder 'no/such/export' not found"),
-    (["--export-dir", "."], "an export folder is only read with engine = 'libcosim'"),
+    (["--export-dir", "."], "an export folder is only read with engine = 'libcosim' or 'ecos'"),
 ])
 def test_run_command_names_a_bad_engine_option(tmp_path, one_case, capsys, arguments, message):
     try:

@@ -1,0 +1,37 @@
+"""The short coupled runs that compare another FMI host (libcosim, ecos) with the built-in master.
+
+20 s of the reference sea after a 5 s ramp, macro step h = 0.1 s unless said otherwise; the
+exports and the built-in master's runs are made once per session (fixtures in conftest.py).
+"""
+import dataclasses
+from pathlib import Path
+
+from moorcosim.orchestrator.analyses import run_plan
+from moorcosim.orchestrator.fmu_hosts import FmpyHost
+from moorcosim.orchestrator.system_file import load_system
+
+ROOT = Path(__file__).resolve().parent.parent
+SYSTEM = load_system(ROOT / "examples" / "jip_spar.toml")
+RAMP_S, DURATION_S, H_S = 5.0, 20.0, 0.1
+#: the exported coupled analyses: (case, macro step in s)
+EXPORTED = (("waves", H_S), ("waves_current", H_S), ("waves", H_S / 2))
+
+
+def short(h_s: float = H_S):
+    """The reference system with the short ramp and macro step ``h_s`` (s)."""
+    return dataclasses.replace(SYSTEM, analysis=dataclasses.replace(SYSTEM.analysis, ramp_s=RAMP_S, macro_step_s=h_s))
+
+
+def builtin(plan, fmu_dir):
+    """``plan`` run by the built-in master, its FMUs in FMPy."""
+    sims = {i.name: FmpyHost(fmu_dir / i.fmu, i.parameters, instance_name=i.name) for i in plan.instances}
+    try:
+        return run_plan(plan, sims)
+    finally:
+        for sim in sims.values():
+            sim.close()
+
+
+def every_other(x, h):
+    """Samples of a run at macro step h (s) at the times of the h = 0.1 s run."""
+    return x[::int(round(H_S / h))]
