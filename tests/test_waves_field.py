@@ -378,3 +378,112 @@ def test_elevation_rate_is_the_time_derivative_of_the_elevation(t):
     numeric = (field.elevation(t + dt, x, 0.3 * x) - field.elevation(t - dt, x, 0.3 * x)) / (2 * dt)
     np.testing.assert_allclose(rate, numeric, rtol=0, atol=1e-6)
     assert np.max(np.abs(rate)) > 0.1
+
+
+# --------------------------------------------------------------------------- spatial phase recurrence
+def _direct_kinematics(components, depth, t, points, current_speed, current_heading):
+    """The module docstring's sums point by point in numpy (libm cos, sin, exp, expm1), independent of
+    the compiled kernel: (9, n) rows of BLOCK_ROWS and wet (n,), for t after the ramp, a uniform current."""
+    omega, k, amp = components.omega_rad_s, components.wavenumber_rad_m, components.amplitude_m
+    cb, sb = np.cos(components.heading_rad), np.sin(components.heading_rad)
+    h = depth
+    out, wet = np.zeros((9, len(points))), np.zeros(len(points), dtype=bool)
+    for i, (x, y, z) in enumerate(points):
+        theta = k * (x * cb + y * sb) + np.mod(components.phase_rad - omega * t, 2.0 * np.pi)
+        c, s = np.cos(theta), np.sin(theta)
+        eta = amp @ c
+        out[0, i], out[8, i] = eta, (amp * omega) @ s
+        z = max(z, -h)
+        if z > eta:
+            continue
+        wet[i] = True
+        zs = min(0.0, max(-h, (z - eta) * h / (h + eta)))
+        decay = np.exp(k * zs)                                            # e^{k z'}
+        cosh_sinh = decay * (1.0 + np.exp(-2.0 * k * (zs + h))) / -np.expm1(-2.0 * k * h)
+        sinh_sinh = decay * -np.expm1(-2.0 * k * (zs + h)) / -np.expm1(-2.0 * k * h)
+        cosh_cosh = decay * (1.0 + np.exp(-2.0 * k * (zs + h))) / (1.0 + np.exp(-2.0 * k * h))
+        uh = (amp * omega * cosh_sinh) @ c
+        ah = (amp * omega**2 * cosh_sinh) @ s
+        out[1:4, i] = [uh * cb + current_speed * np.cos(current_heading),
+                       uh * sb + current_speed * np.sin(current_heading), (amp * omega * sinh_sinh) @ s]
+        out[4:7, i] = [ah * cb, ah * sb, -(amp * omega**2 * sinh_sinh) @ c]
+        out[7, i] = RHO * G * (amp * cosh_cosh) @ c
+    return out, wet
+
+
+def _recurrence_points(heading):
+    """Query points (n, 3), m, and the runs of them (first, last) along the heading that the kernel
+    should rotate: the hull's 40 (keel, then 39 strips evenly spaced on a tilted axis, a run longer
+    than the re-seed interval), a tilted axis poking out of the surface (its top dry), a horizontal
+    row on the seabed (one point a rounding below it), a row interrupted by a point off it, one by a
+    point 2e-10 m off it, a vertical line (a run with step 0), a pair too short for a run, and
+    scattered points."""
+    axis = np.array([np.sin(0.06), 0.02, np.cos(0.06)])
+    cg = np.array([8.0, -1.5, -106.0])
+    keel = cg - 92.14 * axis
+    strips = keel + (198.0 * (np.arange(39) + 0.5) / 39)[:, None] * axis
+    out_of_water = np.array([30.0, 10.0, -40.0]) + np.linspace(0.0, 60.0, 20)[:, None] * np.array([0.3, 0.1, 0.9])
+    along_b = np.array([np.cos(heading), np.sin(heading), 0.0])
+    across_b = np.array([-np.sin(heading), np.cos(heading), 0.0])
+    seabed = np.array([-50.0, 20.0, -DEPTH]) + np.linspace(0.0, 45.0, 10)[:, None] * along_b
+    seabed[:, 2] += np.linspace(0.0, 3.0, 10)
+    seabed[4, 2] = -DEPTH - 1e-10                                          # clipped to the seabed
+    interrupted = np.array([60.0, -30.0, -20.0]) + np.linspace(0.0, 33.0, 12)[:, None] * along_b
+    interrupted[:, 2] -= np.linspace(0.0, 50.0, 12)
+    interrupted[5] += 0.3 * along_b + 2.0 * across_b                       # off the progression
+    nearly = np.array([-70.0, 5.0, -150.0]) + np.linspace(0.0, 21.0, 8)[:, None] * along_b
+    nearly[4] += 2e-10 * along_b               # off by 2e-10 m: 1.5e-10 rad for the shortest wave
+    vertical = np.column_stack([np.full(5, -12.0), np.full(5, 7.0), np.linspace(-300.0, -60.0, 5)])
+    pair = np.array([[100.0, 100.0, -10.0], [101.0, 100.0, -12.0]])
+    rng = np.random.default_rng(8)
+    scattered = np.column_stack([rng.uniform(-40, 40, 8), rng.uniform(-40, 40, 8), rng.uniform(-400, -5, 8)])
+    blocks = [keel[None, :], strips, out_of_water, seabed, interrupted, nearly, vertical, pair, scattered]
+    starts = [int(v) for v in np.cumsum([0] + [len(b) for b in blocks])]
+    runs = [(starts[1], starts[2] - 1), (starts[2], starts[3] - 1), (starts[3], starts[4] - 1),
+            (starts[4], starts[4] + 4), (starts[4] + 6, starts[5] - 1), (starts[5], starts[5] + 3),
+            (starts[5] + 5, starts[6] - 1), (starts[6], starts[7] - 1)]
+    return np.vstack(blocks), runs
+
+
+@pytest.mark.parametrize("order", ["as_given", "reversed"])
+def test_kinematics_with_spatial_recurrence_match_direct_evaluation(order):
+    """Runs of points in arithmetic progression along the heading (their phases rotated point to point)
+    and points off them give the direct numpy evaluation to 1e-12 of each output's scale, dry points,
+    the seabed and an interrupted run included, whatever the order of the components; and the same
+    numbers, to 1e-14, as each point evaluated on its own (no run at all)."""
+    from moorcosim.fmus.waves.wave_field import _RECURRENCE_PHASE_RAD, _progression_end
+
+    heading, current_heading = np.radians(30.0), np.radians(-20.0)
+    c = jonswap_components(HS, TP, GAMMA, seed=3, depth_m=DEPTH, g_m_s2=G, heading_rad=heading)
+    if order == "reversed":
+        c = WaveComponents(c.omega_rad_s[::-1], c.wavenumber_rad_m[::-1], c.amplitude_m[::-1], c.phase_rad[::-1],
+                           heading)
+    field = WaveField(c, DEPTH, RHO, G, current=CurrentProfile.uniform(1.3, heading_rad=current_heading),
+                      ramp_duration_s=RAMP)
+    pts, runs = _recurrence_points(heading)
+    # the layout is what the kernel is meant to find: these runs, and no run elsewhere
+    along = pts[:, 0] * np.cos(heading) + pts[:, 1] * np.sin(heading)
+    tolerance = 0.5 * _RECURRENCE_PHASE_RAD / c.wavenumber_rad_m.max()
+    found, i = [], 0
+    while i < len(pts):
+        end, _ = _progression_end(along, i, tolerance)
+        if end > i:
+            found.append((i, end))
+        i = end + 1
+    assert found == runs
+    for t in (450.0, 1234.5):
+        kin = field.kinematics(t, pts)
+        expected, wet = _direct_kinematics(c, DEPTH, t, pts, 1.3, current_heading)
+        assert 0 < wet.sum() < len(pts) and wet[runs[1][0]] and not wet[runs[1][1]]
+        np.testing.assert_array_equal(kin.wet, wet)
+        got = np.vstack([kin.elevation_m, kin.velocity_m_s.T, kin.acceleration_m_s2.T, kin.dynamic_pressure_Pa,
+                         kin.elevation_rate_m_s])
+        scale = np.max(np.abs(expected), axis=1)
+        assert np.all(scale > 0)
+        assert np.all(np.max(np.abs(got - expected), axis=1) <= 1e-12 * scale)
+        one_by_one = np.empty_like(got)
+        for p in range(len(pts)):
+            single = field.kinematics(t, pts[p:p + 1])
+            one_by_one[:, p] = np.concatenate([single.elevation_m, single.velocity_m_s[0], single.acceleration_m_s2[0],
+                                               single.dynamic_pressure_Pa, single.elevation_rate_m_s])
+        assert np.all(np.max(np.abs(got - one_by_one), axis=1) <= 1e-14 * scale)

@@ -90,6 +90,33 @@ def _kinematic_sums(w_vel, w_acc, w_pressure, cos_t, sin_t, cosh_t, sinh_t):
     return uh, pd, ah, uz, az
 
 
+@njit(cache=True, fastmath={"contract"})
+def _depth_factors(k, exp_2kh, zs, cosh_t, sinh_t):
+    """The depth factors 2 e^{-kh} cosh(k(z'+h)) = e^{kz'} + e^{-2kh} / e^{kz'} into cosh_t and the same
+    with a minus into sinh_t, (m,), at the Wheeler coordinate zs = z' (m, in [-h, 0]) for wavenumbers
+    k (rad/m) with exp_2kh = e^{-2kh} (m,) (compiled; the second term, <= the first, is taken as 0
+    once e^{kz'} < 1e-150)."""
+    for j in range(k.shape[0]):
+        e1 = exp_nonpositive(k[j] * zs)                  # e^{k z'} (k z' <= 0)
+        big = e1 > 1e-150                                # (a select before the division vectorises)
+        e2 = exp_2kh[j] / (e1 if big else 1.0)           # e^{-k(z' + 2h)} <= e^{k z'}
+        e2 = e2 if big else 0.0
+        cosh_t[j] = e1 + e2                              # 2 e^{-kh} cosh(k(z'+h))
+        sinh_t[j] = e1 - e2                              # 2 e^{-kh} sinh(k(z'+h))
+
+
+@njit(cache=True, fastmath={"contract"})
+def _depth_factors_deep(k, zs, cosh_t, sinh_t):
+    """:func:`_depth_factors` for components whose second term is below half an ulp of the first
+    (k (z'+h) >= :data:`_IMAGE_NEGLIGIBLE`), where both factors are e^{kz'} exactly (compiled). The
+    kernel passes slices, so that this loop starts at index 0: a numba loop from a run-time start
+    index keeps the negative-index wraparound of k[j], which kept it scalar (3 times slower)."""
+    for j in range(k.shape[0]):
+        e1 = exp_nonpositive(k[j] * zs)
+        cosh_t[j] = e1
+        sinh_t[j] = e1
+
+
 @njit(inline="always")
 def _reduced(x):
     """x - 2 pi floor(x / 2 pi), in [0, 2 pi) up to rounding (about 1e-12 rad for the |x| < 3e4 rad of a 3 h
@@ -107,26 +134,88 @@ def _origin_sum(table, t):
     return total
 
 
+#: phase error (rad) that the spatial recurrence may add from a run's points lying off their
+#: progression, about the rounding that the kernel already accepts in omega t and its reduction
+#: mod 2 pi over a 3 h run (:func:`_kinematics_kernel`)
+_RECURRENCE_PHASE_RAD = 1e-12
+#: a phase is evaluated exactly at every this many points of a run, rotated in between
+_RESEED_POINTS = 16
+#: shortest run of points worth a recurrence (it costs one extra sincos per component)
+_MIN_RUN_POINTS = 3
+#: the second depth-factor term e^{-k(z'+2h)} (the image of e^{kz'} in the seabed) is left out where
+#: k (z'+h) >= this: it is then below e^{-40} = 4e-18 of the first, e^{kz'}, under half an ulp, so
+#: that e^{kz'} +- it is e^{kz'} exactly
+_IMAGE_NEGLIGIBLE = 20.0
+
+
+@njit(cache=True)
+def _progression_end(along, start, tolerance):
+    """The longest run of points from ``start`` whose coordinates ``along`` (n,), m, form an arithmetic
+    progression: (end, step), the last point of the run and its spacing step = (along[end] -
+    along[start]) / (end - start), m, with |along[p] - (along[start] + (p - start) step)| <= tolerance
+    (m) for every p in start..end; (start, 0.0) if the run has fewer than :data:`_MIN_RUN_POINTS`.
+
+    Candidates: points while the spacing of consecutive ones stays within 4 tolerance of the first
+    spacing (spacings of points within tolerance of one progression differ by at most that); then
+    the step fitted through the ends is checked point by point, and the run cut before the first
+    point off it, until it holds (or the run is too short).
+    """
+    n = along.shape[0]
+    if start + _MIN_RUN_POINTS > n:
+        return start, 0.0
+    first = along[start + 1] - along[start]
+    end = start + 1
+    while end + 1 < n and abs((along[end + 1] - along[end]) - first) <= 4.0 * tolerance:
+        end += 1
+    while end - start + 1 >= _MIN_RUN_POINTS:
+        step = (along[end] - along[start]) / (end - start)
+        off = end + 1
+        for p in range(start + 1, end):
+            if not abs(along[start] + (p - start) * step - along[p]) <= tolerance:
+                off = p
+                break
+        if off > end:
+            return end, step
+        end = off - 1
+    return start, 0.0
+
+
 @njit(cache=True, fastmath={"contract"})
 def _kinematics_kernel(points, t, table, h, r, r_rate, headings, current_z, current_speed, out, wet):
     """The sums of the module docstring at n points (compiled), into ``out`` and ``wet``.
 
-    points (3, n): x, y, z in m (z >= -h); t: time, s; table (8, m), per component: wavenumber k,
-    phase phi, amplitude, angular frequency, the velocity, acceleration and pressure weights with
-    their depth denominators folded in, e^{-2kh}; ramp value r and its rate dr/dt (1/s); headings
-    (4,): cos and sin of the wave heading, then of the current's; the current profile's levels
-    (L,) (increasing; L = 0: no current) and speeds. Writes the rows of :data:`BLOCK_ROWS` into
-    out (9, n): eta, velocity (waves and current), acceleration, p_d and d eta/dt (r sum a omega
-    sin(theta) + dr/dt sum a cos(theta)), and wet (n,) bool; dry points get zeros except eta and
-    d eta/dt.
+    points (3, n): x, y, z in m (z >= -h); t: time, s; table (8, m), per component, in increasing
+    wavenumber: wavenumber k, phase phi, amplitude, angular frequency, the velocity, acceleration
+    and pressure weights with their depth denominators folded in, e^{-2kh}; ramp value r and its
+    rate dr/dt (1/s); headings (4,): cos and sin of the wave heading, then of the current's; the
+    current profile's levels (L,) (increasing; L = 0: no current) and speeds. Writes the rows of
+    :data:`BLOCK_ROWS` into out (9, n): eta, velocity (waves and current), acceleration, p_d and
+    d eta/dt (r sum a omega sin(theta) + dr/dt sum a cos(theta)), and wet (n,) bool; dry points
+    get zeros except eta and d eta/dt.
 
-    Per point, loops over the components: (1) cos and sin of the phase (vectorised,
-    :func:`.vector_math.sincos`), the time part (phi - omega t) reduced mod 2 pi once per call,
-    then eta, which sets the Wheeler coordinate z'; (2) the depth factors
-    2 e^{-kh} cosh(k(z'+h)) = e^{kz'} + e^{-2kh} / e^{kz'} and the same with a minus for sinh (the
-    second term is <= the first; taken as 0 once e^{kz'} < 1e-150); where 2k(z'+h) < 1/2 (a point
-    near the seabed in shallow water) the sinh factor is e^{kz'} (-expm1(-2k(z'+h))) instead,
-    which keeps its digits; (3) the weighted sums.
+    Per point, loops over the components: (1) cos and sin of the phase theta = k a + (phi - omega
+    t), a = x cos b + y sin b, the time part reduced mod 2 pi once per call (vectorised,
+    :func:`.vector_math.sincos`, or by the recurrence below), then eta, which sets the Wheeler
+    coordinate z'; (2) the depth factors 2 e^{-kh} cosh(k(z'+h)) = e^{kz'} + e^{-2kh} / e^{kz'} and
+    the same with a minus for sinh (the second term is <= the first; taken as 0 once e^{kz'} <
+    1e-150, and not computed at all, nor its division, where k (z'+h) >= 20, where it is below half
+    an ulp of the first and the sum rounds to e^{kz'} anyway: for the components in increasing k
+    these are the last ones, all but the longest waves at a point off the seabed in deep water);
+    where 2k(z'+h) < 1/2 (a point near the seabed in shallow water) the sinh factor is
+    e^{kz'} (-expm1(-2k(z'+h))) instead, which keeps its digits; (3) the weighted sums.
+
+    Spatial recurrence of (1). A run of >= 3 consecutive points whose a lie on an arithmetic
+    progression a_start + (p - start) step to within tolerance = 1e-12 rad / (2 k_max), m (the
+    hull's water points along its straight axis; :func:`_progression_end`) gets cos and sin of
+    k step once per component, and each point's (cos, sin)(theta) is the previous point's rotated by
+    k step, (c, s) -> (c cos(k step) - s sin(k step), s cos(k step) + c sin(k step)); the phase is
+    evaluated directly at the run's first point and again every :data:`_RESEED_POINTS` points
+    (``seed``). Against the direct evaluation at point p, rotated from seed q <= p: (i) the points'
+    offsets from the progression, k |(a_q + (p - q) step) - a_p| <= 2 k_max tolerance = 1e-12 rad;
+    (ii) the rounding of k step, at most p - q <= 15 times, and (p - q) |step| <= 2 max |a| over the
+    run, so at most twice the rounding of k a itself; (iii) sincos(k step) and each rotation, about
+    2 ulp a rotation in phase and in modulus, < 15 x 4.4e-16 = 7e-15. Points off any run, and the
+    seeds, are evaluated exactly as without the recurrence.
     """
     n, m = points.shape[1], table.shape[1]
     k, amplitude, omega = table[_K], table[_AMPLITUDE], table[_OMEGA]
@@ -136,13 +225,31 @@ def _kinematics_kernel(points, t, table, h, r, r_rate, headings, current_z, curr
     for j in range(m):
         time_phase[j] = _reduced(table[_PHASE, j] - omega[j] * t)
     cos_t, sin_t = np.empty(m), np.empty(m)
+    cos_step, sin_step = np.empty(m), np.empty(m)
     cosh_t, sinh_t = np.empty(m), np.empty(m)
-    k_min = k.min() if m else 0.0
+    k_min = k[0] if m else 0.0
+    tolerance = 0.5 * _RECURRENCE_PHASE_RAD / k[m - 1] if m else 0.0   # m, on a
+    along = np.empty(n)
     for i in range(n):
-        a = points[0, i] * cos_b + points[1, i] * sin_b
+        along[i] = points[0, i] * cos_b + points[1, i] * sin_b
+    run_end = seed = -1                       # the current run's last point and its latest exact phase
+    for i in range(n):
+        a = along[i]
         z = max(points[2, i], -h)
-        for j in range(m):
-            sin_t[j], cos_t[j] = sincos(k[j] * a + time_phase[j])
+        if i <= run_end and i - seed < _RESEED_POINTS:
+            for j in range(m):                # rotate by k step: (cos, sin)(theta + k step)
+                c, s = cos_t[j], sin_t[j]
+                cos_t[j] = c * cos_step[j] - s * sin_step[j]
+                sin_t[j] = s * cos_step[j] + c * sin_step[j]
+        else:
+            if i > run_end:
+                run_end, step = _progression_end(along, i, tolerance)
+                if run_end > i:
+                    for j in range(m):
+                        sin_step[j], cos_step[j] = sincos(k[j] * step)
+            seed = i
+            for j in range(m):
+                sin_t[j], cos_t[j] = sincos(k[j] * a + time_phase[j])
         e, e_rate = _elevation_sums(amplitude, omega, cos_t, sin_t)
         out[8, i] = r * e_rate + r_rate * e
         e *= r
@@ -154,13 +261,11 @@ def _kinematics_kernel(points, t, table, h, r, r_rate, headings, current_z, curr
             continue
         wet[i] = True
         zs = min(0.0, max(-h, (z - e) * h / (h + e)))  # Wheeler-stretched z' in [-h, 0]
-        for j in range(m):
-            e1 = exp_nonpositive(k[j] * zs)                  # e^{k z'} (k z' <= 0)
-            big = e1 > 1e-150                                # (a select before the division vectorises)
-            e2 = exp_2kh[j] / (e1 if big else 1.0)           # e^{-k(z' + 2h)} <= e^{k z'}
-            e2 = e2 if big else 0.0
-            cosh_t[j] = e1 + e2                              # 2 e^{-kh} cosh(k(z'+h))
-            sinh_t[j] = e1 - e2                              # 2 e^{-kh} sinh(k(z'+h))
+        with_image = 0                                 # components whose second depth term counts
+        while with_image < m and k[with_image] * (zs + h) < _IMAGE_NEGLIGIBLE:
+            with_image += 1
+        _depth_factors(k[:with_image], exp_2kh[:with_image], zs, cosh_t[:with_image], sinh_t[:with_image])
+        _depth_factors_deep(k[with_image:], zs, cosh_t[with_image:], sinh_t[with_image:])
         if 2.0 * k_min * (zs + h) < 0.5:
             for j in range(m):
                 q = -2.0 * (zs + h) * k[j]
@@ -285,9 +390,12 @@ class WaveField:
         one_minus = -np.expm1(-2.0 * k * h)                    # 1 - e^{-2kh} = 2 e^{-kh} sinh(kh)
         one_plus = 1.0 + exp_2kh                               # 1 + e^{-2kh} = 2 e^{-kh} cosh(kh)
         # the kernel's table (8, m): k, phi, a, omega, then the velocity, acceleration and pressure
-        # weights with the depth-factor denominators folded in, and e^{-2kh}
-        self._table = np.array([k, self._phase, a, omega, a * omega / one_minus, a * omega**2 / one_minus,
-                                self.rho_kg_m3 * self.g_m_s2 * a / one_plus, exp_2kh])
+        # weights with the depth-factor denominators folded in, and e^{-2kh}; its columns in increasing k
+        # (a stable sort: the order of the components as given when it is already so, as for JONSWAP seas)
+        by_k = np.argsort(k, kind="stable")
+        self._table = np.ascontiguousarray(   # (C order: the kernel's loops over a row vectorise)
+            np.array([k, self._phase, a, omega, a * omega / one_minus, a * omega**2 / one_minus,
+                      self.rho_kg_m3 * self.g_m_s2 * a / one_plus, exp_2kh])[:, by_k])
         self._headings = np.array([self._cos_b, self._sin_b, self._current[2], self._current[3]])
 
     # ------------------------------------------------------------------ time and phase
