@@ -201,4 +201,11 @@ class LibcosimHost(_Host):
         self.steps += 1
 
     def close(self) -> None:
+        """Stop the execution and destroy libcosim's objects now, execution first: left to the
+        interpreter's exit, their destruction (which frees the FMU instance, whose Python code is then
+        being torn down) aborted the process now and then ("corrupted double-linked list")."""
+        if getattr(self, "execution", None) is None:
+            return
         self.execution.stop()
+        for name in ("execution", "observer", "manipulator", "slave"):
+            setattr(self, name, None)
