@@ -44,6 +44,10 @@ class LineType:
         Tangential (axial) drag coefficient, >= 0.
     ca_normal : float
         Normal added-mass coefficient, >= 0.
+    ca_tangential : float
+        Tangential (axial) added-mass coefficient, >= 0 (0 by default, as MoorDyn's CaAx).
+    mbl_N : float or None
+        Minimum breaking load, N, > 0; None when not given (a design check then cannot be made).
     """
 
     length_m: float
@@ -54,6 +58,8 @@ class LineType:
     cd_normal: float
     cd_tangential: float
     ca_normal: float
+    ca_tangential: float = 0.0
+    mbl_N: float | None = None
 
     def __post_init__(self):
         check_positive("length_m", self.length_m, unit="m")
@@ -64,8 +70,12 @@ class LineType:
         check_range("cd_normal", self.cd_normal, 0.0, None)
         check_range("cd_tangential", self.cd_tangential, 0.0, None)
         check_range("ca_normal", self.ca_normal, 0.0, None)
+        check_range("ca_tangential", self.ca_tangential, 0.0, None)
+        if self.mbl_N is not None:
+            check_positive("mbl_N", self.mbl_N, unit="N")
+            object.__setattr__(self, "mbl_N", float(self.mbl_N))
         for name in ("length_m", "mass_per_length_kg_m", "ea_N", "diameter_m", "bending_stiffness_N_m2",
-                     "cd_normal", "cd_tangential", "ca_normal"):
+                     "cd_normal", "cd_tangential", "ca_normal", "ca_tangential"):
             object.__setattr__(self, name, float(getattr(self, name)))
 
     def displaced_area_m2(self) -> float:
