@@ -67,9 +67,12 @@ from dataclasses import dataclass, field
 from typing import NamedTuple
 
 import numpy as np
+# scipy.optimize costs about 0.5 s of an FMU's load; it is kept because without it a process that
+# hosts two or more MooringLine.fmu instances aborted at exit now and then ("corrupted
+# double-linked list", bisected to its removal; the cause is not found: docs/fmu-reuse.md)
+from scipy.optimize import brentq
 
 from moorcosim.fmus.common.kernel_cache import njit
-from moorcosim.fmus.common.roots import brent
 from moorcosim.fmus.common.validation import InputError, check_finite, check_integer, check_positive, check_range
 
 __all__ = ["CatenarySolution", "solve_catenary", "anchor_radius_for_pretension", "MAX_MEAN_STRAIN"]
@@ -240,7 +243,7 @@ def _bracketed(x_t, z_t, length, ea, w, cb, tol):
         else:
             raise RuntimeError("no bracket for V")
         v_lo = 1e-300
-        return brent(lambda v: _closure(h, v, length, ea, w, cb)[1] - z_t, v_lo, v_hi,
+        return brentq(lambda v: _closure(h, v, length, ea, w, cb)[1] - z_t, v_lo, v_hi,
                       xtol=1e-300, rtol=1e-15, maxiter=400)
 
     def g(h):
@@ -256,7 +259,7 @@ def _bracketed(x_t, z_t, length, ea, w, cb, tol):
         h_lo, h_hi = h_hi, 2.0 * h_hi
     else:
         raise RuntimeError("no bracket for H")
-    h = brent(g, h_lo, h_hi, xtol=1e-300, rtol=1e-15, maxiter=400)
+    h = brentq(g, h_lo, h_hi, xtol=1e-300, rtol=1e-15, maxiter=400)
     return h, v_of_h(h)
 
 
@@ -743,5 +746,5 @@ def anchor_radius_for_pretension(pretension_N, fairlead_radius_m, fairlead_z_m, 
     if target == t_lo:
         x = x_lo
     else:
-        x = brent(lambda xx: tension(xx) - target, x_lo, x_hi, xtol=1e-13 * length, rtol=1e-15, maxiter=300)
+        x = brentq(lambda xx: tension(xx) - target, x_lo, x_hi, xtol=1e-13 * length, rtol=1e-15, maxiter=300)
     return float(fairlead_radius_m) + x
