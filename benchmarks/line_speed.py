@@ -153,9 +153,13 @@ def from_load_in_new_process(side: str, fmu: Path, duration_s: float) -> dict:
     done = subprocess.run([sys.executable, __file__, "--child", side, "--fmu", str(fmu), "--load-duration",
                            str(duration_s), "--anchors", json.dumps(reference_anchors())], capture_output=True,
                           text=True)
-    if done.returncode:
+    timed = [line for line in done.stdout.splitlines() if line.startswith("{")]
+    if not timed:
         raise RuntimeError(f"{side} failed:\n{done.stderr[-2000:]}")
-    return json.loads(done.stdout.strip().splitlines()[-1])
+    if done.returncode:  # after its run: the open exit-time abort (docs/fmu-reuse.md, "Many instances")
+        print(f"  (the {side} process printed its times, then exited with code {done.returncode}: "
+              f"{done.stderr.strip().splitlines()[-1] if done.stderr.strip() else ''})")
+    return json.loads(timed[-1])
 
 
 def main():

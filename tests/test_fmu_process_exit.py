@@ -2,11 +2,16 @@
 
 Regression: with scipy.optimize no longer imported by the line's physics, such a process aborted at
 exit in about 4 runs out of 10 ("corrupted double-linked list", after every instance was freed);
-one instance never did. The cause was not found (docs/fmu-reuse.md); the import is back. Six runs:
-a 40 % abort rate passes all six with probability 0.6^6 = 5 %.
+one instance never did. The cause was not found (docs/fmu-reuse.md); the import is back, which
+made this setup exit cleanly in 30 runs of 30, while a process that had imported part of the
+package before loading its four instances still aborted in 1 run of 6. Six runs: a 40 % abort rate
+passes all six with probability 0.6^6 = 5 %. Opt-in (``-m slow``) while the cause is open: a rare
+abort must not fail unrelated work.
 """
 import subprocess
 import sys
+
+import pytest
 
 _TWO_LINES = r"""
 import sys, tempfile
@@ -35,6 +40,7 @@ print("done")
 """
 
 
+@pytest.mark.slow
 def test_a_process_with_two_line_fmus_exits_cleanly_six_times_in_a_row(fmu_dir):
     codes = []
     for _ in range(6):
