@@ -98,8 +98,8 @@ from dataclasses import dataclass, field
 from typing import NamedTuple
 
 import numpy as np
+from scipy.optimize import brentq
 
-from moorcosim.fmus.common.roots import brent
 from moorcosim.fmus.common.validation import InputError, check_integer, check_positive, check_range
 
 from .catenary import (
@@ -473,7 +473,7 @@ class MultiCatenaryLine:
                     raise RuntimeError("no bracket for V")
             else:
                 v_lo = 1e-300
-            return brent(lambda vv: self._closure(h, vv)[1] - z_t, v_lo, v_hi, xtol=1e-300, rtol=1e-15, maxiter=400)
+            return brentq(lambda vv: self._closure(h, vv)[1] - z_t, v_lo, v_hi, xtol=1e-300, rtol=1e-15, maxiter=400)
 
         def g(h):
             return self._closure(h, v_of_h(h))[0] - x_t
@@ -488,7 +488,7 @@ class MultiCatenaryLine:
             h_lo, h_hi = h_hi, 2.0 * h_hi
         else:
             raise RuntimeError("no bracket for H")
-        h = brent(g, h_lo, h_hi, xtol=1e-300, rtol=1e-15, maxiter=400)
+        h = brentq(g, h_lo, h_hi, xtol=1e-300, rtol=1e-15, maxiter=400)
         return h, v_of_h(h)
 
     def _equilibrium(self, x_t, z_t, distance, guess_hv):
@@ -504,7 +504,7 @@ class MultiCatenaryLine:
                     hanging = self._hanging(vv)
                     return (0.0 if hanging is None else hanging[0]) - z_t
 
-                v = v_lo if lo[0] == z_t else brent(height_error, v_lo, self.total_weight_N, xtol=1e-300,
+                v = v_lo if lo[0] == z_t else brentq(height_error, v_lo, self.total_weight_N, xtol=1e-300,
                                                     rtol=1e-15, maxiter=400)
                 if v > 0.0:
                     _, dz_dv, cfg = self._hanging(v)
@@ -559,7 +559,7 @@ class MultiCatenaryLine:
             if top is not None and top[0] > z_t:
                 break
             v_hi += 2.0 * (v_hi - v_lo)
-        v = brent(lambda vv: self._hanging(vv)[0] - z_t, v_lo, v_hi, xtol=1e-300, rtol=1e-15, maxiter=400)
+        v = brentq(lambda vv: self._hanging(vv)[0] - z_t, v_lo, v_hi, xtol=1e-300, rtol=1e-15, maxiter=400)
         _, dz_dv, cfg = self._hanging(v)
         if x_t > 0.0 and (cfg.kind != _TD_NONE or cfg.v_anchor < _VERTICAL_MIN_LIFT * self.line_weight_N):
             return None
