@@ -9,11 +9,16 @@ from moorcosim.orchestrator.system.examples import system_path
 
 
 def _build_fmus(args) -> int:
-    from moorcosim.orchestrator.cosim.build import build_fmus, compile_kernels
+    from moorcosim.orchestrator.cosim.build import build_fmus, compile_kernels, fmu_sizes
 
+    if args.system is not None:   # the sizes and the hull of a system file
+        from moorcosim.orchestrator.system.file import load_system
+
+        sizes = fmu_sizes(load_system(system_path(args.system)))
+        args.hull_json, args.waves_points, args.line_segments = sizes[1], int(sizes[3]), int(sizes[5])
     for path in build_fmus(args.out, waves_points=args.waves_points, line_water_nodes=args.line_water_nodes,
                            line_node_outputs=args.line_node_outputs, hull_strips=args.hull_strips,
-                           hull_lines=args.hull_lines, line_segments=args.line_segments):
+                           hull_lines=args.hull_lines, line_segments=args.line_segments, hull=args.hull_json):
         print(path)
     if not args.no_compile:
         compile_kernels(args.out, log=lambda text: print(text, file=sys.stderr, flush=True))
@@ -252,10 +257,16 @@ def parser() -> argparse.ArgumentParser:
 
     b = sub.add_parser("build-fmus", help="build every FMU into a folder")
     b.add_argument("--out", required=True, help="folder for the .fmu files")
-    b.add_argument("--waves-points", type=int, default=56,
-                   help="query points of Waves.fmu (default 56: the hull's 40 and 4 per line for 4 lines)")
-    b.add_argument("--hull-strips", type=int, default=39, help="Morison strips of Hull.fmu (default 39)")
-    b.add_argument("--hull-lines", type=int, default=4, help="mooring lines (fairleads) of Hull.fmu (default 4)")
+    b.add_argument("--system", help="size the FMUs for this system file (its hull, lines and the waves' points; "
+                   "replaces --hull-json, --waves-points and --line-segments)")
+    b.add_argument("--waves-points", type=int, default=57,
+                   help="query points of Waves.fmu (default 57: the reference hull's 41 and 4 per line for 4 lines)")
+    b.add_argument("--hull-json", default="",
+                   help="the hull of Hull.fmu as JSON (a MembersHull's to_dict(); default: the reference spar)")
+    b.add_argument("--hull-strips", type=int, default=39,
+                   help="Morison strips of the reference spar's Hull.fmu (default 39; without --hull-json)")
+    b.add_argument("--hull-lines", type=int, default=4,
+                   help="mooring lines (fairleads) of the reference spar's Hull.fmu (default 4; without --hull-json)")
     b.add_argument("--line-water-nodes", type=int, default=4,
                    help="top nodes of MooringLine.fmu that take water kinematics (default 4)")
     b.add_argument("--line-node-outputs", type=int, default=0,

@@ -7,7 +7,7 @@ import pytest
 
 @pytest.fixture(scope="session")
 def fmu_dir(tmp_path_factory):
-    """Folder with every FMU of the default build (Waves.fmu with 56 query points).
+    """Folder with every FMU of the default build (Waves.fmu with 57 query points).
 
     Built by ``moorcosim build-fmus`` in a child process: a test that ran an FMU in this process
     has put the FMU's bundled pythonfmu (without binaries) first on sys.path.

@@ -1,5 +1,6 @@
 """The packed per-step path of the hull (one compiled call per advance / outputs) gives what the
-plain path gives: HullModel._held + hull_kernels.advance_rk4, and the outputs from rotation_matrix."""
+plain path gives: classical RK4 written out here on HullModel.derivative, and the outputs from
+rotation_matrix."""
 
 import math
 
@@ -8,14 +9,13 @@ import pytest
 
 from moorcosim.fmus.common.validation import InputError
 from moorcosim.fmus.hull import WaterKinematics
-from moorcosim.fmus.hull import hull_kernels as kernels
 from moorcosim.fmus.hull.hull_model import tangent_rates
 from moorcosim.fmus.hull.hull_slave import Hull
 from moorcosim.fmus.hull.interface import DEFAULT_STRIPS, reference_hull
-from moorcosim.fmus.hull.morison_strips import HullStateError
+from moorcosim.fmus.hull.member_loads import HullStateError
 from moorcosim.fmus.hull.rigid_body import euler_rates, rotation_matrix
 
-N = DEFAULT_STRIPS + 1
+N = DEFAULT_STRIPS + 2   # the reference spar's water points: keel and top stations, then the strips
 STATE = np.array([2.0, -1.0, -104.0, 0.3, -0.2, 0.1, 0.04, -0.03, 0.2, 0.01, -0.02, 0.003])
 
 
@@ -30,13 +30,23 @@ def forces(seed):
 
 
 def plain_advance(model, state, duration, w, f):
-    """The state after duration with the unpacked kernel (the arguments built by HullModel._held)."""
+    """The state after duration by classical RK4 on HullModel.derivative, in the equal steps of at most
+    max_step_s that advance takes: the water held, its surface moving on the elevation rate if given."""
     n = max(1, int(math.ceil(duration / model.max_step_s - 1e-9)))
-    rate = 0.0 if w.elevation_rate_m_s is None else float(w.elevation_rate_m_s[-1])
-    held = model._held(w, np.asarray(f, dtype=float))
-    still = (np.zeros((N - 1, 3)), np.zeros(3), np.zeros(3), np.zeros(3), np.zeros(3), 0.0)  # the water held
-    status, y = kernels.advance_rk4(state, duration, n, rate, *held, *still)
-    assert status == kernels.OK
+    h = duration / n
+    rate = np.zeros(N) if w.elevation_rate_m_s is None else np.asarray(w.elevation_rate_m_s)
+
+    def dy(y, tau):
+        return model.derivative(y, w._replace(elevation_m=w.elevation_m + tau * rate), f)
+
+    y = np.array(state, dtype=float)
+    for i in range(n):
+        t = i * h
+        k1 = dy(y, t)
+        k2 = dy(y + 0.5 * h * k1, t + 0.5 * h)
+        k3 = dy(y + 0.5 * h * k2, t + 0.5 * h)
+        k4 = dy(y + h * k3, t + h)
+        y = y + (h / 6.0) * (k1 + 2.0 * (k2 + k3) + k4)
     return y
 
 
@@ -70,7 +80,7 @@ def test_outputs_equal_the_plain_formulas():
     np.testing.assert_allclose(out.water_points_m, model.water_points(STATE, 0.7), rtol=1e-15)
     # into strided views, as the slave writes them
     fairleads, motions, points = np.empty((4, 7))[:, :6], np.empty(24)[::2], np.empty((3, N)).T
-    assert model.outputs_into(STATE, 0.7, fairleads, motions, points) == out.wetted_length_m
+    assert model.outputs_into(STATE, model.surfaces(0.7), fairleads, motions, points) == out.wetted_length_m
     np.testing.assert_array_equal(fairleads, np.hstack([out.fairlead_positions_m, out.fairlead_velocities_m_s]))
     np.testing.assert_array_equal(motions, np.concatenate([out.offsets, out.rates]))
     np.testing.assert_array_equal(points, out.water_points_m)
@@ -93,7 +103,7 @@ def test_bad_inputs_are_named_as_before():
     w, f = water(4), forces(4)
     with pytest.raises(InputError, match=r"fairlead_forces_N = \(3, 3\) is out of range: must have shape \(4, 3\)"):
         model.advance(STATE, 0.1, w, f[:3])
-    with pytest.raises(InputError, match=r"water_elevation_m = \(39,\) is out of range: must have shape \(40,\)"):
+    with pytest.raises(InputError, match=r"water_elevation_m = \(40,\) is out of range: must have shape \(41,\)"):
         model.advance(STATE, 0.1, w._replace(elevation_m=w.elevation_m[1:]), f)
     with pytest.raises(InputError, match=r"water_elevation_rate_m_s = \(2,\)"):
         model.check_inputs(w._replace(elevation_rate_m_s=[1.0, 2.0]), f)
@@ -119,13 +129,13 @@ def test_state_errors_are_named_as_before():
     tilted[7] = 1.2
     for call in (lambda: model.outputs(tilted), lambda: model.water_points_ahead(tilted, 0.0, 0.0, 0.1, 2),
                  lambda: model.advance(tilted, 0.1)):
-        with pytest.raises(HullStateError, match=r"hull tilt 6\d\.\d deg from the vertical exceeds the model's 60 deg"):
+        with pytest.raises(HullStateError, match=r"tilt 6\d\.\d deg from the vertical exceeds the model's 60 deg"):
             call()
     # upright now, tilted beyond 60 deg a second on: only the hull moved ahead is out of range
     tipping = STATE.copy()
     tipping[7], tipping[10] = 0.9, 0.3
     model.outputs(tipping)
-    with pytest.raises(HullStateError, match="hull tilt"):
+    with pytest.raises(HullStateError, match="tilt"):
         model.water_points_ahead(tipping, 0.0, 0.0, 1.0, 2)
     dry = STATE.copy()
     dry[2] = 200.0
@@ -176,16 +186,18 @@ def test_the_hull_uses_only_the_water_inputs_that_water_points_used_names():
     w, f = water(5), forces(5)
     rng = np.random.default_rng(9)
     noisy = {}
-    for stem, field in (("water_pressure", "dynamic_pressure_Pa"), ("water_elevation", "elevation_m"),
-                        ("water_elevation_rate", "elevation_rate_m_s")):
+    # the pressure at the two end faces (keel and top stations: points 1 and 2), the surface at the
+    # uppermost strip (the last point)
+    for stem, field, used in (("water_pressure", "dynamic_pressure_Pa", [1, 2]), ("water_elevation", "elevation_m", [N]),
+                              ("water_elevation_rate", "elevation_rate_m_s", [N])):
         values = getattr(w, field).copy()
-        unused = [i - 1 for i in range(1, N + 1) if i not in water_points_used(stem, N)]
-        assert len(unused) == N - 1
-        values[unused] = rng.normal(0.0, 5.0, N - 1) * (1e4 if stem == "water_pressure" else 1.0)
+        assert list(water_points_used(stem, model.hull)) == used
+        unused = [i - 1 for i in range(1, N + 1) if i not in used]
+        values[unused] = rng.normal(0.0, 5.0, len(unused)) * (1e4 if stem == "water_pressure" else 1.0)
         noisy[field] = values
     changed = w._replace(**noisy)
     np.testing.assert_array_equal(model.advance(STATE, 0.1, changed, f), model.advance(STATE, 0.1, w, f))
-    assert list(water_points_used("water_vx", N)) == list(range(1, N + 1))
+    assert list(water_points_used("water_vx", model.hull)) == list(range(1, N + 1))
 
 
 def test_tangent_rates_are_the_acceleration_and_the_backward_differences():

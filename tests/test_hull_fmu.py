@@ -6,17 +6,19 @@ from fmu_checks import bad_parameters_are_discarded
 
 from moorcosim.fmus.hull import WaterKinematics, free_floating_draft_m
 from moorcosim.fmus.hull.hull_model import tangent_rates
-from moorcosim.fmus.hull.interface import DEFAULT_STRIPS, MOTIONS, RATE_NAMES, WATER_FAMILIES, reference_hull
+from moorcosim.fmus.hull.interface import (DEFAULT_STRIPS, MOTIONS, RATE_NAMES, WATER_FAMILIES, build_hull,
+                                           default_parameters, reference_hull)
 from moorcosim.orchestrator.cosim.hosts import FmpyHost, FmuStepError
 
-N = DEFAULT_STRIPS + 1      # water points of the default build
+N = DEFAULT_STRIPS + 2      # water points of the default build: the spar's keel and top stations, its strips
 STEP_S = 0.1
 
 # deliberately not the defaults, so that the parameter map is exercised
-PARAMETERS = {"cd": 0.7, "cd_heave": 2.5, "ca": 0.9, "ca_heave": 1.2, "gyration_yaw": 18.0, "rho": 1020.0,
-              "g": 9.80665, "initial_surge": 2.0, "initial_heave": 1.0, "initial_pitch": 0.01,
-              "initial_yaw": 0.05, "initial_sway_velocity": 0.1, "initial_roll_rate": 0.001,
-              "fairlead2_z0": -90.0}
+PARAMETERS = {"member1_cd[1]": 0.7, "member1_cd[2]": 0.7, "member1_cd_end[1]": 2.5, "member1_ca[1]": 0.9,
+              "member1_ca[2]": 0.9, "member1_ca_end[1]": 0.75, "inertia_zz": 2.592e8 * 18.0 ** 2,
+              "inertia_xz": 1.0e9, "rho": 1020.0, "g": 9.80665, "added_stiffness[6,6]": 9.8e7,
+              "added_damping[1,1]": 2.0e5, "initial_surge": 2.0, "initial_heave": 1.0, "initial_pitch": 0.01,
+              "initial_yaw": 0.05, "initial_sway_velocity": 0.1, "initial_roll_rate": 0.001, "fairlead2_z0": -90.0}
 FORCE_INPUTS = [f"fairlead{j}_f{a}" for j in range(1, 5) for a in "xyz"]
 WATER_INPUTS = [f"{stem}[{i}]" for stem, _, _ in WATER_FAMILIES for i in range(1, N + 1)]
 OUTPUTS = ([f"fairlead{j}_{q}{a}" for j in range(1, 5) for q in ("", "v") for a in "xyz"]
@@ -48,7 +50,7 @@ def inputs_at(t, outputs):
 
 
 def test_fmpy_equals_library_and_rolls_back(fmu_dir):
-    model, state = reference_hull(**PARAMETERS)
+    model, state = build_hull({**default_parameters(), **PARAMETERS})
     host = FmpyHost(fmu_dir / "Hull.fmu", PARAMETERS)
     vin, vout = host.real_references(FORCE_INPUTS + WATER_INPUTS), host.real_references(OUTPUTS)
     try:
@@ -64,7 +66,7 @@ def test_fmpy_equals_library_and_rolls_back(fmu_dir):
             state = model.advance(state, STEP_S, water, forces, tangent_rates(water, previous, STEP_S))
             previous = (water.acceleration_m_s2, water.dynamic_pressure_Pa)
             # the water points are laid for the surface one step on: eta + h d(eta)/dt
-            expected = library_outputs(model, state, water.elevation_m[-1] + STEP_S * rate)
+            expected = library_outputs(model, state, water.elevation_m + STEP_S * water.elevation_rate_m_s)
             np.testing.assert_allclose(host.get_real_vr(vout), expected, rtol=1e-12, atol=1e-9)
         assert abs(expected[24]) > 1.0          # it moved (surge, m)
         # roll back to step 40 and redo one step: the same outputs
@@ -75,7 +77,7 @@ def test_fmpy_equals_library_and_rolls_back(fmu_dir):
         host.step(STEP_S)
         again = library_outputs(model, model.advance(saved_state, STEP_S, water, forces,
                                                      tangent_rates(water, saved_previous, STEP_S)),
-                                water.elevation_m[-1] + STEP_S * rate)
+                                water.elevation_m + STEP_S * water.elevation_rate_m_s)
         np.testing.assert_allclose(host.get_real_vr(vout), again, rtol=1e-12, atol=1e-9)
         host.fmu.freeFMUstate(saved)
     finally:
@@ -103,11 +105,15 @@ def test_defaults_run_standalone_and_float_up(fmu_dir):
 @pytest.mark.parametrize("parameters, message", [
     ({"mass": -1.0}, "mass = -1 kg is out of range: must be > 0 kg"),
     ({"mass": 0.0}, "mass = 0 kg is out of range: must be > 0 kg"),
-    ({"draft": 1100.0}, "draft = 1100 m is out of range: must be < the water depth 1018 m"),
-    ({"fairlead3_x0": 25.0}, "radius sqrt(fairlead3_x0^2 + fairlead3_y0^2) = 25 m is out of range: must be D/2 = "
-                             "20.27 m within 0.001 m (on the hull surface)"),
-    ({"fairlead3_z0": -250.0}, "fairlead3_z0 = -250 m is out of range: must be in [-198.12, 0] m"),
-    ({"diameter": float("nan")}, "diameter = nan m is out of range: must be a finite number"),
+    ({"member1_a_z": -1100.0, "member1_station[2]": 1298.12},   # the keel through the seabed, stations consistent
+     "member1_a_z = -1100 m is out of range: must be above the seabed z = -1018 m"),
+    ({"member1_a_z": -1100.0}, "member1_station[2] = 396.24 m is out of range: must be the member length"),
+    ({"member1_station[2]": 300.0}, "member1_station[2] = 300 m is out of range: must be the member length"),
+    ({"member1_diameter[1]": float("nan")}, "member1_diameter[1] = nan m is out of range: must be a finite number"),
+    ({"member1_cd[2]": -0.1}, "member1_cd[2] = -0.1 is out of range: must be >= 0"),
+    ({"fairlead3_x0": float("inf")}, "fairlead3_x0 = inf m is out of range: must be a finite number"),
+    ({"inertia_xy": 2e12}, "inertia_xx, inertia_yy, inertia_zz, inertia_xy, inertia_xz, inertia_yz"),
+    ({"added_damping[2,3]": float("nan")}, "added_damping[2,3] = nan is out of range: must be a finite number"),
     ({"hull_dt": 0.0}, "hull_dt = 0 s is out of range: must be > 0 s"),
     ({"initial_heave": 250.0}, "initial_heave, initial_roll, initial_pitch"),
 ])
@@ -122,8 +128,8 @@ def test_bad_parameter_is_logged_and_the_step_discarded(fmu_dir, capfd, paramete
     ("fairlead1_fx", float("inf"), "fairlead1_fx = inf N is out of range: must be a finite number"),
     ("water_vx[5]", float("nan"), "water_vx[5] = nan m/s is out of range: must be a finite number"),
     ("water_pressure[1]", float("inf"), "water_pressure[1] = inf Pa is out of range: must be a finite number"),
-    ("water_elevation_rate[40]", float("nan"),
-     "water_elevation_rate[40] = nan m/s is out of range: must be a finite number"),
+    ("water_elevation_rate[41]", float("nan"),
+     "water_elevation_rate[41] = nan m/s is out of range: must be a finite number"),
 ])
 def test_bad_input_is_logged_outputs_stay_finite(fmu_dir, capfd, name, value, message):
     host = FmpyHost(fmu_dir / "Hull.fmu")

@@ -16,7 +16,7 @@ import pytest
 from fmu_checks import bad_parameters_are_discarded, outputs_in_initialization_mode
 
 from moorcosim.fmus.common import kernel_cache
-from moorcosim.fmus.hull.interface import hull_table
+from moorcosim.fmus.hull.interface import hull_table, reference_members_hull
 from moorcosim.orchestrator.cosim.build import build_fmus, load_in_new_process
 from moorcosim.orchestrator.cosim.hosts import FmpyHost, FmuStepError
 
@@ -116,7 +116,7 @@ def test_default_build_has_the_reference_fairleads_in_todays_order():
 
 @pytest.mark.parametrize("n", [1, 3, 6, 9, 16])
 def test_n_line_table_and_its_default_fairleads(n):
-    table = hull_table(n_lines=n)
+    table = hull_table(reference_members_hull(n_lines=n))
     defaults = {v.name: v.default for v in table.variables}
     for kind, causality in (("param", "parameter"), ("input", "input"), ("output", "output")):
         assert [v.name for v in table.select(causality) if v.name.startswith("fairlead")] == fairlead_names(n, kind)
@@ -124,13 +124,12 @@ def test_n_line_table_and_its_default_fairleads(n):
     np.testing.assert_allclose(rest, documented_fairleads(n), atol=1e-12)
     np.testing.assert_allclose(np.hypot(rest[:, 0], rest[:, 1]), D_M / 2, rtol=1e-14)   # on the hull surface
     assert np.all((-T_M <= rest[:, 2]) & (rest[:, 2] <= 0.0))
-    assert "default: azimuth 180 + 360 (j - 1) / " in table.variables[table.index("fairlead1_x0")].description
 
 
 @pytest.mark.parametrize("bad", [0, -3, 2.0, True, "4"])
 def test_bad_line_count_is_refused_naming_it(bad, tmp_path):
     with pytest.raises(ValueError, match="n_lines = .* is out of range: must be a whole number >= 1"):
-        hull_table(n_lines=bad)
+        reference_members_hull(n_lines=bad)
     with pytest.raises(ValueError, match="hull_lines = .* is out of range: must be a whole number >= 1"):
         build_fmus(tmp_path, hull_lines=bad)
 
@@ -157,8 +156,9 @@ def test_model_description_has_n_lines_in_consecutive_references(built, n):
 
 
 @pytest.mark.parametrize("n, parameters, message", [
-    (9, {"fairlead9_z0": -250.0}, "fairlead9_z0 = -250 m is out of range: must be in [-198.12, 0] m"),
-    (9, {"fairlead7_x0": 25.0}, "radius sqrt(fairlead7_x0^2 + fairlead7_y0^2) = "),
+    # (a members hull's fairlead may be any point of the rigid body, e.g. OC3's 5.2 m radius on a 6.5 m
+    # column: the system file checks where it is, the FMU that it is a number)
+    (9, {"fairlead9_z0": float("inf")}, "fairlead9_z0 = inf m is out of range: must be a finite number"),
     (3, {"fairlead3_y0": float("nan")}, "fairlead3_y0 = nan m is out of range: must be a finite number"),
 ])
 def test_bad_fairlead_parameter_is_logged_and_the_step_discarded(built, capfd, n, parameters, message):

@@ -139,7 +139,13 @@ def markdown_table(table: VariableTable) -> str:
             members = [w for w in table if w.name.partition("[")[0] == stem
                        and w.name.partition("]")[2] == rest.partition("]")[2]]
             seen[key] = len(members)
-            name = f"`{key}` (i = 1..{len(members)})"
+            index = rest.partition("]")[0]
+            if "," in index:   # a matrix family, e.g. added_stiffness[i,j]: its rows and columns
+                rows_n = len({w.name.partition("[")[2].split(",")[0] for w in members})
+                cols_n = len(members) // max(rows_n, 1)
+                name = f"`{stem}[i,j]{rest.partition(']')[2]}` (i = 1..{rows_n}, j = 1..{cols_n})"
+            else:
+                name = f"`{key}` (i = 1..{len(members)})"
             defaults = [_shown(w) for w in members]
             default = defaults[0] if len(set(defaults)) == 1 else f"{defaults[0]} .. {defaults[-1]}"
         else:

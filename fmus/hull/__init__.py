@@ -1,20 +1,28 @@
-"""Spar hull physics of moorcosim: a 6-DOF rigid body with Morison loads on its instantaneous wetted length.
+"""Hull physics of moorcosim: a 6-DOF rigid body of members with Morison loads on their instantaneous
+wetted lengths.
 
-* :mod:`.spar` - geometry, mass properties and coefficients of the hull (:class:`Spar`), validation.
+* :mod:`.members` - the members hull (:class:`MembersHull`, :class:`Member`): geometry, coefficients,
+  whole-body mass properties, added matrices, fairleads, the layout of its water points.
+* :mod:`.mass_properties` - mass, CG and inertia of members' shells, ballast and caps, point masses.
+* :mod:`.spar` - the classic spar (:class:`Spar`), one member (:meth:`Spar.as_members`).
 * :mod:`.rigid_body` - rotation matrix, Euler-rate matrix B, the Newton-Euler solve with the 6x6 added
-  mass on the left-hand side, the fourth-order Runge-Kutta stepper.
-* :mod:`.morison_strips` - hydrostatics of the displaced geometry, keel pressure and heave drag,
-  Morison strips up to the instantaneous free surface, the added-mass matrix.
-* :mod:`.hull_model` - :class:`HullModel`: state derivative and time stepping with held inputs.
+  mass on the left-hand side.
+* :mod:`.member_loads` - hydrostatics of the displaced geometry, Morison strips up to the
+  instantaneous free surface, the faces' loads, the added-mass matrix (:class:`MemberLoads`);
+  evaluated by :mod:`.member_kernels`.
+* :mod:`.hull_model` - :class:`HullModel`: state derivative and time stepping with held inputs
+  (evaluated by :mod:`.hull_kernels`).
 * :mod:`.interface` - the Hull.fmu variable table and its parameter map.
 
 SI units throughout; physical constants (rho, g, depth) are always explicit arguments. Bad input
 raises :class:`moorcosim.fmus.common.validation.InputError` naming the field and its allowed range.
 """
 from .hull_model import HullModel, WaterKinematics
-from .morison_strips import HullStateError, HydroLoads, MorisonHull, submerged_cylinder
+from .member_loads import HullStateError, HydroLoads, MemberLoads, submerged_cylinder
+from .members import Member, MembersHull
 from .rigid_body import euler_rate_matrix, euler_rates, rotation_matrix
 from .spar import Spar, free_floating_draft_m
 
-__all__ = ["Spar", "free_floating_draft_m", "HullModel", "WaterKinematics", "MorisonHull", "HydroLoads",
-           "HullStateError", "submerged_cylinder", "rotation_matrix", "euler_rate_matrix", "euler_rates"]
+__all__ = ["Spar", "free_floating_draft_m", "HullModel", "WaterKinematics", "Member", "MembersHull", "MemberLoads",
+           "HydroLoads", "HullStateError", "submerged_cylinder", "rotation_matrix", "euler_rate_matrix",
+           "euler_rates"]

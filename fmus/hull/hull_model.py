@@ -1,22 +1,23 @@
-"""The spar as a 6-DOF rigid body under gravity, water loads and fairlead forces.
+"""The hull as a 6-DOF rigid body under gravity, water loads, fairlead forces and added matrices.
 
 :class:`HullModel` gives the state derivative dy/dt (12,) of :mod:`.rigid_body` for held inputs and
 advances the state with fourth-order Runge-Kutta (equal steps of at most ``max_step_s``, 0.1 s in
 the reference case); both are evaluated by the compiled kernels of :mod:`.hull_kernels`. Loads, earth frame, about the CG:
 
 * gravity -m g ez at the CG;
-* water loads of :class:`.morison_strips.MorisonHull` (hydrostatics of the displaced geometry,
-  Froude-Krylov, Morison inertia and drag on the strips, keel pressure, heave drag and added mass),
+* water loads of :class:`.member_loads.MemberLoads` (hydrostatics of the displaced geometry,
+  Froude-Krylov, Morison inertia and drag on the strips, the faces' pressure, drag and added mass),
   their added-mass matrix solved on the left-hand side;
 * fairlead forces F_j (inputs, earth frame) at the body-fixed fairleads: moment (R b_j) x F_j
-  with the current lever arm R b_j.
+  with the current lever arm R b_j;
+* the additional linear stiffness and damping of :class:`.members.MembersHull`, -K q - B dq/dt.
 
 Inputs are held over :meth:`HullModel.advance`: the fairlead forces, and the water kinematics of
 each strip by strip index, the strips being re-laid over the wetted length at every Runge-Kutta
-stage. The surface elevation at the hull, eta, is that of the top strip's water point (its (x, y)
-is within L tan(alpha) / (2n) of the axis' crossing of the surface: 0.2 m for 39 strips at 5 deg);
-given its rate d(eta)/dt, the surface moves on its tangent eta + t d(eta)/dt over the step, so the
-wetted length follows it (held still, it lags half a step behind the sea, which shows as a mean
+stage. The surface elevation over a member, eta, is that of its strip nearest its upper end (for a
+spar its (x, y) is within L tan(alpha) / (2n) of the axis' crossing of the surface: 0.2 m for 39
+strips at 5 deg); given its rate d(eta)/dt, the surface moves on its tangent eta + t d(eta)/dt over
+the step, so the wetted length follows it (held still, it lags half a step behind the sea, which shows as a mean
 force first order in the step). Given their rates (:class:`WaterRates`, :func:`tangent_rates`), the
 water velocity, acceleration and pressure move on their tangents too: held still while the wetted
 length follows eta, the strip inertia force at the surface, in phase with d(a)/dt, leaves another
@@ -32,9 +33,9 @@ import numpy as np
 from moorcosim.fmus.common.validation import InputError, check_finite, check_integer, check_positive
 
 from . import hull_kernels as kernels
-from .morison_strips import HullStateError, HydroLoads, MorisonHull
-from .rigid_body import (EULER, OMEGA, POSITION, STATE_SIZE, VELOCITY, euler_rate_matrix, euler_rates,
-                         rotation_entries, rotation_matrix)
+from .member_loads import HullStateError, HydroLoads, MemberLoads
+from .members import MembersHull
+from .rigid_body import EULER, OMEGA, POSITION, STATE_SIZE, VELOCITY, euler_rate_matrix, euler_rates, rotation_matrix
 from .spar import Spar
 
 __all__ = ["HullModel", "HullOutputs", "WaterKinematics", "WaterRates", "tangent_rates"]
@@ -46,9 +47,9 @@ _NO_RATE = np.zeros(0)      # elevation rate not given: the surface held still o
 
 
 class WaterRates(NamedTuple):
-    """Time derivatives of the held water inputs at the n + 1 water points, for moving them on their
-    tangent within a step: velocity_m_s2 (n + 1, 3) d(u)/dt, acceleration_m_s3 (n + 1, 3) d(a)/dt,
-    dynamic_pressure_Pa_s (n + 1,) d(p)/dt (earth frame). An empty array: that input held still."""
+    """Time derivatives of the held water inputs at the N water points, for moving them on their
+    tangent within a step: velocity_m_s2 (N, 3) d(u)/dt, acceleration_m_s3 (N, 3) d(a)/dt,
+    dynamic_pressure_Pa_s (N,) d(p)/dt (earth frame). An empty array: that input held still."""
 
     velocity_m_s2: np.ndarray
     acceleration_m_s3: np.ndarray
@@ -63,7 +64,7 @@ def tangent_rates(water: WaterKinematics, previous: tuple | None, step_s: float,
     """The rates that move the held water on its tangent within the next step (co-simulation, the
     water sampled once per step of ``step_s``, s): d(u)/dt is the acceleration input (the waves' local
     acceleration, exact); d(a)/dt and d(p)/dt the backward differences from ``previous`` = (acceleration
-    (n + 1, 3), pressure (n + 1,)), the inputs one step before (None, or step_s = 0: held still).
+    (N, 3), pressure (N,)), the inputs one step before (None, or step_s = 0: held still).
 
     Why: held over a step, the water lags within it by h/2 on average while the wetted length follows
     eta; the strip inertia force at the surface, in phase with d(a)/dt, then has a spurious mean
@@ -83,13 +84,14 @@ def tangent_rates(water: WaterKinematics, previous: tuple | None, step_s: float,
 
 
 class WaterKinematics(NamedTuple):
-    """Water at the hull's n + 1 water points (point 0 the keel centre, 1..n the strip centres, keel up).
+    """Water at the hull's N water points (member by member: its stations, then its strip centres;
+    :class:`.members.MemberLayout`).
 
-    velocity_m_s : (n + 1, 3) water velocity (waves plus current), earth frame, m/s.
-    acceleration_m_s2 : (n + 1, 3) local water acceleration, earth frame, m/s2.
-    dynamic_pressure_Pa : (n + 1,) linear dynamic wave pressure, Pa.
-    elevation_m : (n + 1,) surface elevation above still water at each point's (x, y), m.
-    elevation_rate_m_s : (n + 1,) its time derivative, m/s, or None (a surface held still over a step).
+    velocity_m_s : (N, 3) water velocity (waves plus current), earth frame, m/s.
+    acceleration_m_s2 : (N, 3) local water acceleration, earth frame, m/s2.
+    dynamic_pressure_Pa : (N,) linear dynamic wave pressure, Pa.
+    elevation_m : (N,) surface elevation above still water at each point's (x, y), m.
+    elevation_rate_m_s : (N,) its time derivative, m/s, or None (a surface held still over a step).
     """
 
     velocity_m_s: np.ndarray
@@ -105,8 +107,9 @@ class HullOutputs(NamedTuple):
     fairlead_positions_m, fairlead_velocities_m_s : (k, 3) fairlead positions and velocities.
     offsets : (6,) surge, sway, heave (m) of the CG from its rest position; roll, pitch, yaw (rad).
     rates : (6,) their time derivatives (m/s, rad/s).
-    wetted_length_m : float, along the axis from the keel to the surface.
-    water_points_m : (n + 1, 3) keel centre and strip centres (where the water kinematics are needed).
+    wetted_length_m : float, along the axis of the first member that crosses the surface (a spar's:
+        from the keel to the surface).
+    water_points_m : (N, 3) where the water kinematics are needed (:class:`WaterKinematics`).
     """
 
     fairlead_positions_m: np.ndarray
@@ -118,39 +121,54 @@ class HullOutputs(NamedTuple):
 
 
 class HullModel:
-    """A spar in water of density rho, gravity g, depth h, with n Morison strips (SI units).
+    """A hull in water of density rho, gravity g, depth h (SI units).
 
     Parameters
     ----------
-    spar : Spar, the hull (its design draft must be < depth_m).
+    hull : MembersHull, or a Spar (then with ``n_strips``: :meth:`.spar.Spar.as_members`).
     rho_kg_m3 : float, water density, > 0.
     g_m_s2 : float, acceleration of gravity, > 0.
-    depth_m : float, water depth (seabed at z = -depth_m), > 0.
-    n_strips : int, number of Morison strips over the wetted length, >= 1.
+    depth_m : float, water depth (seabed at z = -depth_m), > 0; every member's stations above it at rest.
+    n_strips : int >= 1, the Morison strips of a Spar; None for a MembersHull (its members have theirs).
     max_step_s : float, largest Runge-Kutta step, s, > 0.
     """
 
-    def __init__(self, spar: Spar, rho_kg_m3, g_m_s2, depth_m, n_strips: int, max_step_s=0.1):
-        if not isinstance(spar, Spar):
-            raise InputError("spar", type(spar).__name__, "must be a Spar")
+    def __init__(self, hull: MembersHull | Spar, rho_kg_m3, g_m_s2, depth_m, n_strips: int | None = None,
+                 max_step_s=0.1):
+        self.spar = hull if isinstance(hull, Spar) else None
+        if isinstance(hull, Spar):
+            self.n_strips = check_integer("n_strips", n_strips, low=1)
+            hull = hull.as_members(self.n_strips)
+        elif isinstance(hull, MembersHull):
+            if n_strips is not None:
+                raise InputError("n_strips", n_strips, "must be None for a MembersHull (each member has its own)")
+            self.n_strips = None
+        else:
+            raise InputError("hull", type(hull).__name__, "must be a MembersHull or a Spar")
         self.rho_kg_m3 = float(check_positive("rho_kg_m3", rho_kg_m3, "kg/m3"))
         self.g_m_s2 = float(check_positive("g_m_s2", g_m_s2, "m/s2"))
         self.depth_m = float(check_positive("depth_m", depth_m, "m"))
-        self.n_strips = check_integer("n_strips", n_strips, low=1)
         self.max_step_s = float(check_positive("max_step_s", max_step_s, "s"))
-        if spar.draft_m >= self.depth_m:
-            raise InputError("draft_m", spar.draft_m, f"must be < the water depth {self.depth_m:.6g} m (keel above "
-                             "the seabed)", "m")
-        self.spar = spar
-        self.hydro = MorisonHull(spar, self.rho_kg_m3, self.g_m_s2, self.n_strips)
-        self._mass = spar.mass_kg
-        self._inertia_body = spar.inertia_body_kg_m2                      # (3,) principal, body frame
-        self._fairleads_body = np.array(spar.fairleads_body_m)           # (k, 3)
-        self._weight = np.array([0.0, 0.0, -spar.mass_kg * self.g_m_s2])
-        self._cg_rest = np.array([0.0, 0.0, spar.cg_z_m])
-        #: every constant of the per-step kernels in one vector (layout: :mod:`.hull_kernels`, ``B_*``)
-        self._body = np.concatenate([self.hydro.kernel_parameters, [self._mass], self._inertia_body, [-self.depth_m],
-                                     self._weight, self._cg_rest, self.hydro._unit, self._fairleads_body.ravel()])
+        if hull.lowest_point_m() <= -self.depth_m:
+            if self.spar is not None:
+                raise InputError("draft_m", self.spar.draft_m, f"must be < the water depth {self.depth_m:.6g} m (keel "
+                                 "above the seabed)", "m")
+            for m, member in enumerate(hull.members):
+                for end, point in (("a", member.end_a_m), ("b", member.end_b_m)):
+                    if member.n_strips and point[2] <= -self.depth_m:
+                        raise InputError(f"member {m + 1} end_{end}_m", float(point[2]), f"must be above the seabed "
+                                         f"z = {-self.depth_m:.6g} m (the water depth {self.depth_m:.6g} m)", "m", (2,))
+        self.hull = hull
+        self.hydro = MemberLoads(hull, self.rho_kg_m3, self.g_m_s2)
+        self._mass = hull.mass_kg
+        self._fairleads_body = np.array(hull.fairleads_body_m)          # (k, 3)
+        self._weight = np.array([0.0, 0.0, -hull.mass_kg * self.g_m_s2])
+        self._cg_rest = np.array(hull.cg_m)
+        #: the body's constants of the per-step kernels in one vector (layout: :mod:`.hull_kernels`, ``B_*``)
+        self._body = np.concatenate([[self._mass], hull.inertia_kg_m2.ravel(), [-self.depth_m], self._weight,
+                                     self._cg_rest, hull.added_stiffness.ravel(), hull.added_damping.ravel(),
+                                     self._fairleads_body.ravel()])
+        self._members = (self.hydro.hydro, self.hydro.mf, self.hydro.mi, self.hydro.st)
         n, k = self.n_points, self.n_fairleads
         self._shapes = ((k, 3), (n, 3), (n, 3), (n,), (n,), (n,))      # held inputs, in the order of _FIELDS
         self._still = self.still_water()                                # defaults of advance (never written)
@@ -159,21 +177,21 @@ class HullModel:
     # -- sizes and states --------------------------------------------------------------------------
     @property
     def n_points(self) -> int:
-        """Number of water points, n_strips + 1 (keel centre and strip centres)."""
-        return self.n_strips + 1
+        """Number of water points N (:class:`.members.MemberLayout`)."""
+        return self.hull.n_points
 
     @property
     def n_fairleads(self) -> int:
         return self._fairleads_body.shape[0]
 
     def still_water(self) -> WaterKinematics:
-        """All-zero water kinematics at the n + 1 water points (still water, surface at z = 0)."""
+        """All-zero water kinematics at the N water points (still water, surface at z = 0)."""
         n = self.n_points
         return WaterKinematics(np.zeros((n, 3)), np.zeros((n, 3)), np.zeros(n), np.zeros(n))
 
     def state_from_motions(self, offsets=(0.0,) * 6, rates=(0.0,) * 6) -> np.ndarray:
         """State (12,) from the motions: offsets (surge, sway, heave m, roll, pitch, yaw rad) of the CG
-        from its rest position at the design draft, and their time derivatives (m/s, rad/s)."""
+        from its rest position, and their time derivatives (m/s, rad/s)."""
         offsets = np.asarray(check_finite("offsets", np.asarray(offsets, dtype=float), ""), dtype=float)
         rates = np.asarray(check_finite("rates", np.asarray(rates, dtype=float), ""), dtype=float)
         for name, value in (("offsets", offsets), ("rates", rates)):
@@ -187,7 +205,7 @@ class HullModel:
         return y
 
     def rest_state(self) -> np.ndarray:
-        """State (12,) at rest at the design draft (not in equilibrium unless weight + mooring = buoyancy)."""
+        """State (12,) at rest (not in equilibrium unless weight + mooring = buoyancy)."""
         return self.state_from_motions()
 
     def motions(self, state) -> tuple[np.ndarray, np.ndarray]:
@@ -197,62 +215,67 @@ class HullModel:
         return offsets, rates
 
     # -- points and outputs ------------------------------------------------------------------------
-    def water_points(self, state, surface_z_m: float = 0.0) -> np.ndarray:
-        """(n + 1, 3) earth-frame water points (keel centre, strip centres) for the surface at z = surface_z_m."""
-        return self.hydro.water_points(state[POSITION], rotation_matrix(state[EULER]), float(surface_z_m))
+    def surfaces(self, elevation_m=0.0, elevation_rate_m_s=None, lead_s: float = 0.0) -> np.ndarray:
+        """(M,) the surface z (m) over each member, from the elevations (N,) at the water points (or
+        one number) moved by lead_s (s) on their rates (N,) (:meth:`.member_loads.MemberLoads.surfaces`)."""
+        return self.hydro.surfaces(elevation_m, elevation_rate_m_s, lead_s)
 
-    def water_points_ahead(self, state, surface_z_m: float, surface_rate_m_s: float, step_s: float,
-                           lead_steps: int) -> np.ndarray:
-        """(n + 1, 3) water points for a master that evaluates the waves at them ``lead_steps`` steps
+    def water_points(self, state, surface_z_m=0.0) -> np.ndarray:
+        """(N, 3) earth-frame water points for the surface at z = surface_z_m (m; a number, or the
+        elevations (N,) at the points)."""
+        return self.hydro.water_points(state[POSITION], rotation_matrix(state[EULER]), self.surfaces(surface_z_m))
+
+    def water_points_ahead(self, state, surface_z_m, surface_rate_m_s, step_s: float, lead_steps: int) -> np.ndarray:
+        """(N, 3) water points for a master that evaluates the waves at them ``lead_steps`` steps
         of ``step_s`` (s) after the surface elevation ``surface_z_m`` (m, rate ``surface_rate_m_s``,
-        m/s) was computed and (lead_steps - 1) steps after this state: laid for the surface
-        eta + lead h d(eta)/dt on the hull moved on its velocity and Euler-angle rates by
-        (lead - 1) h (first order; lead = 1: the hull as it is)."""
+        m/s; numbers, or (N,) at the points) was computed and (lead_steps - 1) steps after this state:
+        laid for the surface eta + lead h d(eta)/dt on the hull moved on its velocity and Euler-angle
+        rates by (lead - 1) h (first order; lead = 1: the hull as it is)."""
         points = np.empty((self.n_points, 3))
         self.water_points_ahead_into(state, surface_z_m, surface_rate_m_s, step_s, lead_steps, points)
         return points
 
-    def water_points_ahead_into(self, state, surface_z_m: float, surface_rate_m_s: float, step_s: float,
-                                lead_steps: int, points_out: np.ndarray) -> None:
-        """:meth:`water_points_ahead` written into ``points_out`` (n + 1, 3), any memory layout
+    def water_points_ahead_into(self, state, surface_z_m, surface_rate_m_s, step_s: float, lead_steps: int,
+                                points_out: np.ndarray) -> None:
+        """:meth:`water_points_ahead` written into ``points_out`` (N, 3), any memory layout
         (:func:`.hull_kernels.lay_points`)."""
         y = np.asarray(state, dtype=float)
         ahead = (lead_steps - 1) * step_s
-        surface_z = float(surface_z_m + lead_steps * step_s * surface_rate_m_s)
-        if kernels.lay_points(y, self._body, float(ahead), surface_z, points_out) != kernels.OK:
+        surfaces = self.surfaces(surface_z_m) + lead_steps * step_s * self.surfaces(surface_rate_m_s)
+        status, member = kernels.lay_points(y, self._body, *self._members, float(ahead), surfaces, points_out)
+        if status != kernels.OK:
             if ahead > 0.0:                     # the moved hull, as laid, to name the numbers
                 y = y.copy()
                 y[POSITION] += ahead * y[VELOCITY]
                 y[EULER] += ahead * euler_rates(y[EULER], y[OMEGA])
-            self.water_points(y, surface_z)     # raises HullStateError
-            raise HullStateError("the hull left the model's range")  # pragma: no cover - the above raises
+            self._raise_state_error(status, member, y, surfaces)
 
-    def wetted_length_m(self, state, surface_z_m: float = 0.0) -> float:
-        """Wetted length along the axis from the keel to the surface z = surface_z_m, m."""
-        return self.hydro.wetted_length(state[POSITION], rotation_matrix(state[EULER]), float(surface_z_m))
+    def wetted_length_m(self, state, surface_z_m=0.0) -> float:
+        """Wetted length (m) along the axis of the first member that crosses the surface z = surface_z_m
+        (a number, or the elevations (N,) at the points)."""
+        return self.outputs(state, surface_z_m).wetted_length_m
 
-    def outputs(self, state, surface_z_m: float = 0.0) -> HullOutputs:
+    def outputs(self, state, surface_z_m=0.0) -> HullOutputs:
         """Everything the hull reports in the state (12,), the water points laid for the surface at
-        z = surface_z_m (m); see :class:`HullOutputs`."""
+        z = surface_z_m (m; a number, or the elevations (N,)); see :class:`HullOutputs`."""
         fairleads, motions = np.empty((self.n_fairleads, 6)), np.empty(12)
         points = np.empty((self.n_points, 3))
-        length = self.outputs_into(state, surface_z_m, fairleads, motions, points)
+        length = self.outputs_into(state, self.surfaces(surface_z_m), fairleads, motions, points)
         return HullOutputs(fairleads[:, :3], fairleads[:, 3:], motions[:6], motions[6:], length, points)
 
-    def outputs_into(self, state, surface_z_m: float, fairleads_out: np.ndarray, motions_out: np.ndarray,
+    def outputs_into(self, state, surfaces_m, fairleads_out: np.ndarray, motions_out: np.ndarray,
                      points_out: np.ndarray) -> float:
-        """:meth:`outputs` written into arrays of any memory layout (e.g. views of an FMU's values):
-        fairleads_out (k, 6) positions (m) then velocities (m/s), motions_out (12,) offsets then rates,
-        points_out (n + 1, 3); returns the wetted length (m). Nothing is written if the state is out
-        of the model's range (HullStateError). Positions x + R b_j, velocities v + omega_e x (R b_j);
-        :func:`.hull_kernels.hull_outputs`."""
+        """:meth:`outputs` written into arrays of any memory layout (e.g. views of an FMU's values), for
+        the surfaces (M,) over the members (:meth:`surfaces`): fairleads_out (k, 6) positions (m) then
+        velocities (m/s), motions_out (12,) offsets then rates, points_out (N, 3); returns the wetted
+        length (m). Nothing is written if the state is out of the model's range (HullStateError).
+        Positions x + R b_j, velocities v + omega_e x (R b_j); :func:`.hull_kernels.hull_outputs`."""
         y = np.asarray(state, dtype=float)
-        surface_z = float(surface_z_m)
-        status, length = kernels.hull_outputs(y, self._body, surface_z, fairleads_out, motions_out, points_out)
-        if status != kernels.OK:                # raises HullStateError: tilted or out of the water
-            r22 = rotation_entries(float(y[6]), float(y[7]), float(y[8]))[8]
-            self.hydro.checked_length(r22, float(y[2]) + self.spar.keel_body_z_m * r22, surface_z)
-            raise HullStateError("the hull left the model's range")  # pragma: no cover - the above raises
+        surfaces = np.asarray(surfaces_m, dtype=float)
+        status, member, length = kernels.hull_outputs(y, self._body, *self._members, surfaces, fairleads_out,
+                                                      motions_out, points_out)
+        if status != kernels.OK:
+            self._raise_state_error(status, member, y, surfaces)
         return length
 
     # -- dynamics --------------------------------------------------------------------------------------
@@ -316,26 +339,15 @@ class HullModel:
         for (name, unit), value in zip(_FIELDS, arrays):
             check_finite(name, value, unit)
 
-    def _held(self, water: WaterKinematics, forces: np.ndarray) -> tuple:
-        """The arguments of :func:`.hull_kernels.state_derivative` after the state, for inputs held at
-        these values (:func:`.hull_kernels.hold_inputs`), with the keel pressure, the surface at the
-        hull, mass, inertia and seabed."""
-        strip_u, a_sum, a_unit_sum, keel_u, keel_a, total, c = kernels.hold_inputs(
-            self._body, forces, np.asarray(water.velocity_m_s, dtype=float), np.asarray(water.acceleration_m_s2,
-                                                                                        dtype=float))
-        return (self.hydro.kernel_parameters, self.hydro._unit, strip_u, a_sum, a_unit_sum, keel_u, keel_a,
-                float(water.dynamic_pressure_Pa[0]), float(water.elevation_m[-1]), self._mass, self._inertia_body,
-                -self.depth_m, total, c)
-
-    def _raise_state_error(self, state, surface_z: float) -> None:
+    def _raise_state_error(self, status: int, member: int, state, surfaces) -> None:
         """The HullStateError of a state the kernels refused (their status names no numbers)."""
-        x2, phi, theta, psi = float(state[2]), float(state[6]), float(state[7]), float(state[8])
-        r22 = rotation_entries(phi, theta, psi)[8]
-        keel_z = x2 + self.spar.keel_body_z_m * r22
-        if keel_z <= -self.depth_m:
-            raise HullStateError(f"keel at z = {keel_z:.6g} m is on or below the seabed z = {-self.depth_m:.6g} m")
-        self.hydro.checked_length(r22, keel_z, surface_z)  # raises: tilted or out of the water
-        raise HullStateError("the hull left the model's range")  # pragma: no cover - statuses are the above
+        y = np.asarray(state, dtype=float)
+        self.hydro.raise_state_error(status, member, y[POSITION], rotation_matrix(y[EULER]), surfaces, -self.depth_m)
+
+    def _water_arrays(self, water: WaterKinematics) -> tuple:
+        return (np.ascontiguousarray(water.velocity_m_s, dtype=float),
+                np.ascontiguousarray(water.acceleration_m_s2, dtype=float),
+                np.ascontiguousarray(water.dynamic_pressure_Pa, dtype=float))
 
     def derivative(self, state, water: WaterKinematics | None = None, fairlead_forces_N=None) -> np.ndarray:
         """dy/dt (12,) of the state (12,) for water kinematics and fairlead forces (k, 3), N, earth frame
@@ -345,19 +357,21 @@ class HullModel:
         forces = self.check_inputs(water, forces)
         y = np.asarray(state, dtype=float)
         dy = np.empty(STATE_SIZE)
-        if kernels.state_derivative(y, *self._held(water, forces), dy) != kernels.OK:
-            self._raise_state_error(y, float(water.elevation_m[-1]))
+        surfaces = self.surfaces(water.elevation_m)
+        held_force, held_c = kernels.held_forces(self._body, np.ascontiguousarray(forces))
+        status, member = kernels.state_derivative(y, self._body, *self._members, *self._water_arrays(water), surfaces,
+                                                  held_force, held_c, dy)
+        if status != kernels.OK:
+            self._raise_state_error(status, member, y, surfaces)
         return dy
 
     def loads(self, state, water: WaterKinematics | None = None) -> HydroLoads:
-        """The water loads (:class:`.morison_strips.HydroLoads`) in the state (12,) (default still water)."""
+        """The water loads (:class:`.member_loads.HydroLoads`) in the state (12,) (default still water)."""
         water = self.still_water() if water is None else water
         state = np.asarray(state, dtype=float)
         rotation = rotation_matrix(state[EULER])
         return self.hydro.loads(state[POSITION], rotation, state[VELOCITY], rotation @ state[OMEGA],
-                                water.velocity_m_s[1:], water.acceleration_m_s2[1:], water.velocity_m_s[0],
-                                water.acceleration_m_s2[0], float(water.dynamic_pressure_Pa[0]),
-                                float(water.elevation_m[-1]))
+                                *self._water_arrays(water), self.surfaces(water.elevation_m))
 
     def advance(self, state, duration_s: float, water: WaterKinematics | None = None,
                 fairlead_forces_N=None, water_rates: WaterRates | None = None) -> np.ndarray:
@@ -372,9 +386,10 @@ class HullModel:
         forces = self._no_forces if fairlead_forces_N is None else fairlead_forces_N
         arrays = self._shaped_inputs(water, forces)
         n = max(1, int(math.ceil(duration_s / self.max_step_s - 1e-9)))   # equal steps of at most max_step_s
-        # one compiled call: finiteness of the inputs, the held values of _held, RK4, finiteness of the result
+        # one compiled call: finiteness of the inputs, the held values, RK4, finiteness of the result
         rates = _NO_RATES if water_rates is None else self._shaped_rates(water_rates)
-        status, y = kernels.advance_held(np.asarray(state, dtype=float), duration_s, n, self._body, *arrays, *rates)
+        status, member, y = kernels.advance_held(np.asarray(state, dtype=float), duration_s, n, self._body,
+                                                 *self._members, *arrays, *rates)
         if status != kernels.OK:
             if status == kernels.BAD_INPUT:
                 self._name_non_finite(arrays)
@@ -382,5 +397,5 @@ class HullModel:
                     check_finite(f"water_rates.{name}", value, unit)
             if status == kernels.NON_FINITE:
                 raise HullStateError("the hull state became non-finite")
-            self._raise_state_error(y, float(water.elevation_m[-1]))
+            self._raise_state_error(status, member, y, self.surfaces(arrays[4]))
         return y

@@ -10,26 +10,38 @@ fmi2GetFMUstate/fmi2SetFMUstate. No ``from __future__`` import here: pythonfmu p
 to this file when it bakes in the build-time arguments.
 """
 
-import math
-
 import numpy as np
 
 from moorcosim.fmus.common.slave import TableSlave
 from moorcosim.fmus.common.validation import InputError, check_integer
 from moorcosim.fmus.hull.hull_model import WaterKinematics, WaterRates, tangent_rates
-from moorcosim.fmus.hull.interface import (RATE_NAMES, DEFAULT_LINES, DEFAULT_STRIPS, MOTIONS, WATER_FAMILIES,
-                                           build_hull, fmu_error, hull_table)
+from moorcosim.fmus.hull.interface import (
+    DEFAULT_LINES,
+    DEFAULT_STRIPS,
+    MOTIONS,
+    RATE_NAMES,
+    WATER_FAMILIES,
+    build_hull,
+    build_time_hull,
+    fmu_error,
+    hull_table,
+)
+from moorcosim.fmus.hull.member_kernels import I_SURF
 
 
 class Hull(TableSlave):
-    """The spar hull with ``n_strips`` Morison strips and ``n_lines`` mooring lines (both fixed when
-    the FMU is built: ``build_fmus(hull_strips=..., hull_lines=...)``)."""
+    """The members hull ``hull`` (a ``MembersHull.to_dict()`` as JSON; "": the reference spar with
+    ``n_strips`` strips and ``n_lines`` mooring lines), fixed when the FMU is built
+    (``build_fmus(hull=..., hull_strips=..., hull_lines=...)``): its layout, and its numbers as the
+    parameters' defaults."""
 
-    def __init__(self, n_strips: int = DEFAULT_STRIPS, n_lines: int = DEFAULT_LINES, **kwargs):
-        super().__init__(hull_table(n_strips, n_lines), **kwargs)
+    def __init__(self, hull: str = "", n_strips: int = DEFAULT_STRIPS, n_lines: int = DEFAULT_LINES, **kwargs):
+        self.layout = build_time_hull(hull, n_strips, n_lines)
+        super().__init__(hull_table(self.layout), **kwargs)
         index = self.table.index
-        self.n_strips, self.n_lines = n_strips, n_lines
-        real, n = self.real, n_strips + 1
+        n_lines = self.layout.n_fairleads
+        self.n_lines = n_lines
+        real, n = self.real, self.layout.n_points
         # Inputs and outputs are read and written through views of self.real made once here (the
         # wrapper only ever assigns into self.real, never rebinds it): no copies, no rebuilding per step.
         forces = self._block([index(f"fairlead{j}_f{a}") for j in range(1, n_lines + 1) for a in "xyz"], "forces")
@@ -52,8 +64,6 @@ class Hull(TableSlave):
         self._motions_out = real[motions]                           # offsets then rates
         self._points_out = real[points].reshape(3, n).T             # (n, 3) view of the x, y, z families
         self._wetted = index("wetted_length")
-        self._surface = index(f"water_elevation[{n}]")  # eta at the hull: the top strip's
-        self._surface_rate = index(f"water_elevation_rate[{n}]")
         self._last_step_s = 0.0
         # the acceleration and pressure inputs of the last step (for tangent_rates) and the rates' arrays
         self._previous_water = (np.zeros((n, 3)), np.zeros(n))
@@ -70,7 +80,7 @@ class Hull(TableSlave):
         return slice(vrs[0], vrs[0] + len(vrs))
 
     def setup(self, parameters):
-        self.model, self.state = build_hull(parameters, self.n_strips, self.n_lines)
+        self.model, self.state = build_hull(parameters, self.layout)
         self._has_previous, self._last_step_s = False, 0.0
         self._lead_steps = check_integer("surface_lead_steps", parameters["surface_lead_steps"], 0, 10)
 
@@ -89,21 +99,23 @@ class Hull(TableSlave):
 
     def update_outputs(self, time_s):
         real = self.real
-        surface_z, surface_rate = float(real[self._surface]), float(real[self._surface_rate])
-        if not (math.isfinite(surface_z) and math.isfinite(surface_rate)):
-            for name, value, unit in (("water_elevation_m", surface_z, "m"),
-                                      ("water_elevation_rate_m_s", surface_rate, "m/s")):
-                if not math.isfinite(value):
-                    raise fmu_error(InputError(name, value, "must be a finite number", unit, (self.n_strips,)))
+        w, h = self._water_in, self._last_step_s
+        surfaces = self.model.surfaces(w.elevation_m, w.elevation_rate_m_s, h)
+        if not np.all(np.isfinite(surfaces)):
+            for name, values, unit in (("water_elevation_m", w.elevation_m, "m"),
+                                       ("water_elevation_rate_m_s", w.elevation_rate_m_s, "m/s")):
+                used = self.model.surfaces(values)
+                if not np.all(np.isfinite(used)):
+                    point = int(self.model.hydro.mi[int(np.argmin(np.isfinite(used))), I_SURF])
+                    raise fmu_error(InputError(name, float(values[point]), "must be a finite number", unit, (point,)))
         # outputs at the end of the step: the surface then, eta one step on (the inputs are of its start),
         # written straight into the output views
-        h = self._last_step_s
-        real[self._wetted] = self.model.outputs_into(self.state, surface_z + h * surface_rate, self._fairleads_out,
-                                                     self._motions_out, self._points_out)
+        real[self._wetted] = self.model.outputs_into(self.state, surfaces, self._fairleads_out, self._motions_out,
+                                                     self._points_out)
         # the points are for the master's next evaluation of the waves: lay them for then (interface docs);
         # one step after the elevation input (lead 1) is the end of this step, as laid by outputs_into
         if self._lead_steps != 1:
-            self.model.water_points_ahead_into(self.state, surface_z, surface_rate, h, self._lead_steps,
+            self.model.water_points_ahead_into(self.state, w.elevation_m, w.elevation_rate_m_s, h, self._lead_steps,
                                                self._points_out)
 
     def get_physics_state(self):

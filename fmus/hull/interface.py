@@ -1,56 +1,72 @@
 """Variable table of Hull.fmu (public interface: keep the names) and its parameter map.
 
-Defaults are the reference spar of ``docs/reference-case.md`` at its design draft, at rest,
-with the fairleads of its lines (the reference case's four in the default build), so that the FMU
-runs standalone: with no forces connected and still water it rises to its free-floating draft and
-oscillates in heave about it.
+Hull.fmu is a members hull (:mod:`.members`). Its layout (the members, their stations and strips)
+and its mooring lines are fixed when the FMU is built; every number of the hull is a parameter,
+whose default is the hull it was built for (``build_fmus(hull=...)``, the slave's ``hull``: a
+:meth:`.members.MembersHull.to_dict` as JSON). The default build is the reference spar of
+``docs/reference-case.md`` as one member with 39 strips, at rest at its design draft, with the
+fairleads of its four lines, so that the FMU runs standalone: with no forces connected and still
+water it rises to its free-floating draft and oscillates in heave about it.
 
-Mooring lines. The number of lines n is fixed when the FMU is built (``hull_table(n_lines=...)``,
-the slave's ``n_lines``, ``build_fmus(hull_lines=...)``; default :data:`DEFAULT_LINES` = 4, the
-reference case): line j = 1..n has the parameters ``fairlead{j}_{x,y,z}0``, the inputs
-``fairlead{j}_f{x,y,z}`` and the outputs ``fairlead{j}_{x,y,z}``, ``fairlead{j}_v{x,y,z}``, each
-group in the order of j. With 4 lines the default fairleads are the reference case's (azimuths
-180, 270, 0, 90 deg); with any other n they are spread evenly in azimuth from line 1 towards -x,
-at 180 + 360 (j - 1) / n deg from +x towards +y, on the hull surface (radius D/2 of the default
-diameter) at the reference fairlead depth z = -106.62 m (:func:`default_fairlead`; the same rule
-gives the reference's four). A master sets the positions of an actual mooring (line groups such
-as 3 x 3) as parameters.
+Parameters. The body: ``mass``, the CG at rest ``cg_{x,y,z}``, the inertia tensor about the CG
+(earth-parallel axes at rest) ``inertia_{xx,yy,zz,xy,xz,yz}``, and the additional linear stiffness
+and damping ``added_stiffness[i,j]``, ``added_damping[i,j]`` (i, j = 1..6: surge, sway, heave, roll,
+pitch, yaw; F_i = -K_ij q_j - B_ij dq_j/dt). Member m = 1..M: its ends at rest ``member{m}_a_{x,y,z}``
+and ``member{m}_b_{x,y,z}``, and per station k = 1..K_m ``member{m}_station[k]`` (distance from A),
+``member{m}_diameter[k]``, ``member{m}_ca[k]``, ``member{m}_cd[k]``, ``member{m}_ca_end[k]``,
+``member{m}_cd_end[k]``. Then the water (``rho``, ``g``, ``depth``), the stepping (``hull_dt``,
+``surface_lead_steps``), the fairleads at rest and the initial motions.
 
-Water points. The hull outputs ``n_strips + 1`` earth-frame points (``water_point_*[i]``): i = 1 the
-keel centre, i = 2..n_strips + 1 the strip centres from the keel up, laid over the wetted length
-for the surface elevation predicted for the time the waves will be evaluated at them: eta +
-n h d(eta)/dt from the latest elevation and elevation-rate inputs, the last step h (0 before the
-first step) and n = ``surface_lead_steps``: 1 when the master steps the waves after the hull with
-its new points (moorcosim's Gauss-Seidel master), 2 under a fixed-step Jacobi master (libcosim:
-the waves take the points one step later and are evaluated at the end of their own step; the
-points are then also laid on the hull moved on by one step of its velocity). A
-master evaluates Waves.fmu at them and sets its velocity, acceleration, dynamic pressure,
-elevation and elevation-rate outputs as the hull's ``water_*[i]`` inputs, point for point; the
-surface elevation at the hull is ``water_elevation[n_strips + 1]`` (the top strip's), and so is
-its rate. (Laid for the elevation of the step before instead, the top strips' kinematics are taken
-off their centres by the change of eta over a step, in phase with d(eta)/dt: a spurious mean
-force, first order in h, that pulled the spar 10 m up-wave in the reference sea at h = 0.1 s.)
-The default build has 39 strips (``moorcosim build-fmus --hull-strips N``): 40 points, the first
-40 query points of the default Waves.fmu (56: the other 16 serve the lines' water nodes).
-Unconnected, the water inputs are 0: still water.
+Mooring lines. The number of lines n is fixed when the FMU is built (``n_lines``; default
+:data:`DEFAULT_LINES` = 4, the reference case): line j = 1..n has the parameters
+``fairlead{j}_{x,y,z}0``, the inputs ``fairlead{j}_f{x,y,z}`` and the outputs ``fairlead{j}_{x,y,z}``,
+``fairlead{j}_v{x,y,z}``, each group in the order of j. With 4 lines the reference spar's default
+fairleads are the reference case's (azimuths 180, 270, 0, 90 deg); with any other n they are spread
+evenly in azimuth from line 1 towards -x, at 180 + 360 (j - 1) / n deg from +x towards +y, on the
+hull surface (radius D/2 of the default diameter) at the reference fairlead depth z = -106.62 m
+(:func:`default_fairlead`; the same rule gives the reference's four). A master sets the positions
+of an actual mooring as parameters.
 
-Radius of gyration in yaw (not published): 14.33 m, that of a uniform solid cylinder of the hull's
-radius, R / sqrt(2). The published mass includes the entrapped water and ballast, which fill the
-cross-section, and the published pitch radius 62.33 m is what a uniform solid cylinder of 213 m
-(the 198 m draft and a 15 m freeboard) has, sqrt(L^2/12 + R^2/4): the published mass is distributed
-like a solid, not like a thin shell (a ring would give R = 20.27 m). Yaw is not excited in the
-reference case (collinear waves and current, a symmetric spread), so the value does not affect its
-results.
+Water points. The hull outputs N earth-frame points (``water_point_*[i]``): member by member, one at
+each station, then its strip centres from A to B, laid over its wetted length for the surface
+elevation predicted for the time the waves will be evaluated at them: eta + n h d(eta)/dt from the
+latest elevation and elevation-rate inputs, the last step h (0 before the first step) and n =
+``surface_lead_steps``: 1 when the master steps the waves after the hull with its new points
+(moorcosim's Gauss-Seidel master), 2 under a fixed-step Jacobi master (libcosim: the waves take the
+points one step later and are evaluated at the end of their own step; the points are then also laid
+on the hull moved on by one step of its velocity). A master evaluates Waves.fmu at them and sets its
+velocity, acceleration, dynamic pressure, elevation and elevation-rate outputs as the hull's
+``water_*[i]`` inputs, point for point (:func:`water_points_used` says which ones the hull reads).
+The surface over a member is the elevation at its strip nearest its upper end. (Laid for the
+elevation of the step before instead, the top strips' kinematics are taken off their centres by
+the change of eta over a step, in phase with d(eta)/dt: a spurious mean force, first order in h,
+that pulled the spar 10 m up-wave in the reference sea at h = 0.1 s.) The default build has 41
+points: the spar's keel and top stations and its 39 strips, the first 41 query points of the
+default Waves.fmu (57: the other 16 serve the lines' water nodes). Unconnected, the water inputs are
+0: still water.
+
+Radius of gyration in yaw of the reference spar (not published): 14.33 m, that of a uniform solid
+cylinder of the hull's radius, R / sqrt(2). The published mass includes the entrapped water and
+ballast, which fill the cross-section, and the published pitch radius 62.33 m is what a uniform
+solid cylinder of 213 m (the 198 m draft and a 15 m freeboard) has, sqrt(L^2/12 + R^2/4): the
+published mass is distributed like a solid, not like a thin shell (a ring would give R = 20.27 m).
+Yaw is not excited in the reference case (collinear waves and current, a symmetric spread), so the
+value does not affect its results.
 """
 from __future__ import annotations
 
+import json
 import math
+import re
+
+import numpy as np
 
 from ..common import reference_case as ref
 from ..common.validation import InputError
-from ..common.variables import VariableTable, integer, real, real_family
+from ..common.variables import VariableTable, integer, real
+from .members import Member, MembersHull
 
-#: Morison strips of the default build: with the keel point, 40 water points.
+#: Morison strips of the default build (the reference spar's one member)
 DEFAULT_STRIPS = 39
 #: mooring lines of the default build (the reference case's four)
 DEFAULT_LINES = 4
@@ -64,6 +80,16 @@ MOTIONS = (("surge", "m", "x"), ("sway", "m", "y"), ("heave", "m", "z"),
            ("roll", "rad", "phi about x''"), ("pitch", "rad", "theta about y'"), ("yaw", "rad", "psi about z"))
 RATE_NAMES = ("surge_velocity", "sway_velocity", "heave_velocity", "roll_rate", "pitch_rate", "yaw_rate")
 _RATE_UNITS = ("m/s", "m/s", "m/s", "rad/s", "rad/s", "rad/s")
+#: the station columns of a member: (Member field, FMU stem, unit, description)
+STATION_FIELDS = (("stations_m", "station", "m", "distance of station k from end A along the axis"),
+                  ("diameters_m", "diameter", "m", "outer diameter at station k"),
+                  ("ca", "ca", "1", "transverse added-mass coefficient at station k"),
+                  ("cd", "cd", "1", "transverse drag coefficient at station k (on the diameter)"),
+                  ("ca_end", "ca_end", "1", "axial end added-mass coefficient at station k (on pi abs(D_out^3 "
+                   "- D_in^3) / 12, a hemisphere's volume on the face at station k)"),
+                  ("cd_end", "cd_end", "1", "axial end drag coefficient at station k (on the face area)"))
+INERTIA_NAMES = ("inertia_xx", "inertia_yy", "inertia_zz", "inertia_xy", "inertia_xz", "inertia_yz")
+_INERTIA_INDEX = ((0, 0), (1, 1), (2, 2), (0, 1), (0, 2), (1, 2))
 
 WATER_FAMILIES = (
     ("water_vx", "m/s", "water velocity x (waves plus current), earth frame"),
@@ -76,19 +102,6 @@ WATER_FAMILIES = (
     ("water_elevation", "m", "surface elevation above still water at the (x, y) of"),
     ("water_elevation_rate", "m/s", "time derivative of the surface elevation at the (x, y) of"),
 )
-
-
-def water_points_used(stem: str, n_points: int) -> range:
-    """The water points i (1-based) at which Hull.fmu uses its input family ``stem``: velocity and
-    acceleration at every point (the Morison strips and the keel disc), the dynamic pressure only at
-    the keel centre (i = 1: the keel disc's Froude-Krylov force; the strips' comes from the
-    acceleration), the elevation and its rate only at the top strip (i = n_points: the surface at the
-    hull). The other inputs are read but have no effect; a master need not connect them."""
-    if stem == "water_pressure":
-        return range(1, 2)
-    if stem in ("water_elevation", "water_elevation_rate"):
-        return range(n_points, n_points + 1)
-    return range(1, n_points + 1)
 
 
 def _check_count(name: str, value) -> int:
@@ -112,36 +125,138 @@ def default_fairlead(line: int, n_lines: int = DEFAULT_LINES) -> tuple[float, fl
     return (ref.FAIRLEAD_RADIUS_M * math.cos(azimuth), ref.FAIRLEAD_RADIUS_M * math.sin(azimuth), ref.FAIRLEAD_Z_M)
 
 
-def hull_table(n_strips: int = DEFAULT_STRIPS, n_lines: int = DEFAULT_LINES) -> VariableTable:
-    """The Hull.fmu interface with ``n_strips`` Morison strips (n_strips + 1 water points) and
-    ``n_lines`` mooring lines (fairleads j = 1..n_lines), both whole numbers >= 1."""
-    _check_count("n_strips", n_strips)
-    _check_count("n_lines", n_lines)
-    n_points = n_strips + 1
-    # the default fairleads' rule, said where a user reads it (the 4-line build's texts are unchanged)
-    rule = ("" if n_lines == DEFAULT_LINES else
-            f"; default: azimuth 180 + 360 (j - 1) / {n_lines} deg from +x towards +y, radius D/2 of the default "
-            f"diameter, z = {ref.FAIRLEAD_Z_M:g} m (the reference fairlead depth)")
-    params = [
-        real("diameter", "parameter", "m", "hull diameter (uniform circular cylinder), > 0", ref.HULL_DIAMETER_M),
-        real("draft", "parameter", "m", "design draft: keel depth in the rest position, > 0 and < depth",
-             ref.HULL_DRAFT_M),
-        real("mass", "parameter", "kg", "mass including entrapped water and ballast, > 0", ref.HULL_MASS_KG),
-        real("cg_z", "parameter", "m", "z of the CG (on the axis) in the rest position, earth frame, > -draft",
-             ref.HULL_CG_Z_M),
-        real("gyration_pitch", "parameter", "m", "radius of gyration about the CG in roll and pitch, > 0",
-             ref.HULL_PITCH_GYRATION_M),
-        real("gyration_yaw", "parameter", "m", "radius of gyration about the axis (yaw), > 0 (not published: "
-             "uniform solid cylinder, D / (2 sqrt 2))", YAW_GYRATION_M),
-        real("ca", "parameter", "1", "transverse added-mass coefficient of the strips, >= 0", 1.0),
-        real("cd", "parameter", "1", "transverse drag coefficient of the strips (on D), >= 0", 0.6),
-        real("cd_heave", "parameter", "1", "drag coefficient of the keel disc along the axis (on the section area), "
-             ">= 0", 3.0),
-        real("ca_heave", "parameter", "1", "heave added mass of the keel disc in units of rho D^3 / 6 (one face of a "
-             "disc), >= 0", 1.0),
+def reference_spar(n_lines: int = DEFAULT_LINES):
+    """The reference case's spar (:class:`.spar.Spar`) with the default fairleads of ``n_lines`` lines."""
+    from .spar import Spar
+
+    return Spar(diameter_m=ref.HULL_DIAMETER_M, draft_m=ref.HULL_DRAFT_M, mass_kg=ref.HULL_MASS_KG,
+                cg_z_m=ref.HULL_CG_Z_M, gyration_pitch_m=ref.HULL_PITCH_GYRATION_M, gyration_yaw_m=YAW_GYRATION_M,
+                fairleads_m=[default_fairlead(j, n_lines) for j in range(1, _check_count("n_lines", n_lines) + 1)])
+
+
+def reference_members_hull(n_strips: int = DEFAULT_STRIPS, n_lines: int = DEFAULT_LINES) -> MembersHull:
+    """The reference spar as a members hull (one member of ``n_strips`` strips), ``n_lines`` fairleads."""
+    return reference_spar(n_lines).as_members(_check_count("n_strips", n_strips))
+
+
+def build_time_hull(hull: str = "", n_strips: int = DEFAULT_STRIPS, n_lines: int = DEFAULT_LINES) -> MembersHull:
+    """The hull of a build of Hull.fmu: ``hull`` a :meth:`.members.MembersHull.to_dict` as JSON, or
+    "" for the reference spar with ``n_strips`` strips and ``n_lines`` lines."""
+    if not hull:
+        return reference_members_hull(n_strips, n_lines)
+    return MembersHull.from_dict(json.loads(hull))
+
+
+def water_points_used(stem: str, hull: MembersHull) -> range | list:
+    """The water points i (1-based) at which Hull.fmu of ``hull`` uses its input family ``stem``:
+    velocity and acceleration at every point; the dynamic pressure at the stations (the faces) and at
+    the strips of tapered members; the elevation and its rate at each member's strip nearest its upper
+    end (the surface over it). The other inputs are read but have no effect; a master need not
+    connect them."""
+    layout = hull.layout
+    if stem == "water_pressure":
+        used = []
+        for m, member in enumerate(hull.members):
+            if not member.n_strips:
+                continue
+            used += [i + 1 for i in layout.station_points(m)]
+            if np.ptp(member.diameters_m) > 0.0:
+                used += [i + 1 for i in layout.strip_points(m)]
+        return sorted(used)
+    if stem in ("water_elevation", "water_elevation_rate"):
+        return sorted({_surface_point(hull, m) + 1 for m, member in enumerate(hull.members) if member.n_strips})
+    return range(1, hull.n_points + 1)
+
+
+def _surface_point(hull: MembersHull, m: int) -> int:
+    """0-based water point whose elevation gives the surface over member m (its strip nearest its upper end)."""
+    member, strips = hull.members[m], hull.layout.strip_points(m)
+    return strips[-1] if member.axis[2] >= 0.0 else strips[0]
+
+
+def _point_descriptions(hull: MembersHull) -> list[str]:
+    """What each water point is, for its variables' descriptions."""
+    out = []
+    for m, member in enumerate(hull.members):
+        if not member.n_strips:
+            continue
+        label = f"member {m + 1} ({member.name})"
+        out += [f"{label}, station {k + 1}" for k in range(member.n_stations)]
+        out += [f"{label}, strip {j + 1} from end A" for j in range(member.n_strips)]
+    return out
+
+
+def _rest_wetted_length(hull: MembersHull) -> float:
+    """Wetted length (m) at rest in still water along the first member that crosses z = 0."""
+    for member in hull.members:
+        za, zb = member.end_a_m[2], member.end_b_m[2]
+        if member.n_strips and (za < 0.0) != (zb < 0.0):
+            return float(-min(za, zb) / abs(member.axis[2]))
+    return 0.0
+
+
+def hull_parameters(hull: MembersHull) -> dict:
+    """The Hull.fmu parameters (name -> value) that describe ``hull``'s numbers (body, members,
+    fairleads); the water, the stepping and the initial motions are not among them."""
+    p = {"mass": hull.mass_kg}
+    for axis, value in zip("xyz", hull.cg_m):
+        p[f"cg_{axis}"] = float(value)
+    for name, (i, j) in zip(INERTIA_NAMES, _INERTIA_INDEX):
+        p[name] = float(hull.inertia_kg_m2[i, j])
+    for stem, matrix in (("added_stiffness", hull.added_stiffness), ("added_damping", hull.added_damping)):
+        for i in range(6):
+            for j in range(6):
+                p[f"{stem}[{i + 1},{j + 1}]"] = float(matrix[i, j])
+    for m, member in enumerate(hull.members, 1):
+        for end, point in (("a", member.end_a_m), ("b", member.end_b_m)):
+            for axis, value in zip("xyz", point):
+                p[f"member{m}_{end}_{axis}"] = float(value)
+        for field, stem, _, _ in STATION_FIELDS:
+            for k, value in enumerate(getattr(member, field), 1):
+                p[f"member{m}_{stem}[{k}]"] = float(value)
+    for j, point in enumerate(hull.fairleads_m, 1):
+        for axis, value in zip("xyz", point):
+            p[f"fairlead{j}_{axis}0"] = float(value)
+    return p
+
+
+_MATRIX_UNIT = "1"  # the blocks of K and B have different units (N/m, N/rad, N m/m, N m/rad; times s for B)
+
+
+def hull_table(hull: MembersHull | None = None) -> VariableTable:
+    """The Hull.fmu interface of ``hull`` (default: the reference spar, :func:`reference_members_hull`),
+    its numbers the defaults of the parameters."""
+    hull = reference_members_hull() if hull is None else hull
+    if not isinstance(hull, MembersHull):
+        raise ValueError(f"hull must be a MembersHull, not {type(hull).__name__}")
+    n_points, n_lines = hull.n_points, hull.n_fairleads
+    values = hull_parameters(hull)
+    params = [real("mass", "parameter", "kg", "mass of the whole hull (structure, ballast, entrapped water, "
+                   "topsides), > 0", values["mass"])]
+    params += [real(f"cg_{axis}", "parameter", "m", f"{axis} of the CG in the rest position, earth frame",
+                    values[f"cg_{axis}"]) for axis in "xyz"]
+    params += [real(name, "parameter", "kg.m2", f"inertia tensor about the CG, earth-parallel axes at rest, "
+                    f"{name[-2:]} (off-diagonal: -integral of {name[-2]} {name[-1]} dm); positive definite",
+                    values[name]) for name in INERTIA_NAMES]
+    for stem, what in (("added_stiffness", "stiffness K"), ("added_damping", "damping B")):
+        params += [real(f"{stem}[{i},{j}]", "parameter", _MATRIX_UNIT,
+                        f"additional linear {what} (HydroDyn's AddCLin / AddBLin), row i, column j (1..6: surge, "
+                        "sway, heave in m, roll, pitch, yaw in rad): F_i = -K_ij q_j - B_ij dq_j/dt, SI (N or N m "
+                        "per m or rad, and per m/s or rad/s)",
+                        values[f"{stem}[{i},{j}]"]) for i in range(1, 7) for j in range(1, 7)]
+    for m, member in enumerate(hull.members, 1):
+        for end in "ab":
+            params += [real(f"member{m}_{end}_{axis}", "parameter", "m",
+                            f"member {m} ({member.name}): end {end.upper()} in the rest position, {axis}, earth frame",
+                            values[f"member{m}_{end}_{axis}"]) for axis in "xyz"]
+        for _, stem, unit, text in STATION_FIELDS:
+            params += [real(f"member{m}_{stem}[{k}]", "parameter", unit, f"member {m} ({member.name}): {text}; "
+                            f"{'0 first, the member length last, non-decreasing' if stem == 'station' else '>= 0'}",
+                            values[f"member{m}_{stem}[{k}]"]) for k in range(1, member.n_stations + 1)]
+    params += [
         real("rho", "parameter", "kg/m3", "water density, > 0", ref.WATER_DENSITY_KG_M3),
         real("g", "parameter", "m/s2", "acceleration of gravity, > 0", ref.GRAVITY_M_S2),
-        real("depth", "parameter", "m", "water depth (seabed at z = -depth), > draft", ref.WATER_DEPTH_M),
+        real("depth", "parameter", "m", "water depth (seabed at z = -depth), below every member", ref.WATER_DEPTH_M),
         integer("surface_lead_steps", "parameter",
                 "macro steps between the elevation input and the master's next evaluation of the waves at "
                 "the water points: 1 for a master that steps the waves after the hull (moorcosim's), 2 for a "
@@ -150,11 +265,9 @@ def hull_table(n_strips: int = DEFAULT_STRIPS, n_lines: int = DEFAULT_LINES) -> 
              "steps, > 0", HULL_DT_S),
     ]
     for j in range(1, n_lines + 1):
-        rest = default_fairlead(j, n_lines)
-        for k, axis in enumerate("xyz"):
-            params.append(real(f"fairlead{j}_{axis}0", "parameter", "m", f"fairlead of line {j} in the rest position, "
-                               f"{axis}, earth frame: on the hull surface (radius D/2, -draft <= z <= 0){rule}",
-                               rest[k]))
+        params += [real(f"fairlead{j}_{axis}0", "parameter", "m", f"fairlead of line {j} in the rest position, "
+                        f"{axis}, earth frame (a point of the rigid hull)", values[f"fairlead{j}_{axis}0"])
+                   for axis in "xyz"]
     for (name, unit, _), rate, rate_unit in zip(MOTIONS, RATE_NAMES, _RATE_UNITS):
         params.append(real(f"initial_{name}", "parameter", unit, f"{name} at the start time", 0.0))
     for (name, _, _), rate, rate_unit in zip(MOTIONS, RATE_NAMES, _RATE_UNITS):
@@ -164,17 +277,18 @@ def hull_table(n_strips: int = DEFAULT_STRIPS, n_lines: int = DEFAULT_LINES) -> 
         for axis in "xyz":
             inputs.append(real(f"fairlead{j}_f{axis}", "input", "N", f"force of line {j} on its fairlead, {axis}, "
                                "earth frame", 0.0))
+    points = _point_descriptions(hull)
     for stem, unit, text in WATER_FAMILIES:
-        where = (f" water point i (only i = {n_points}, the top strip, is used)" if stem.startswith("water_elevation")
-                 else ", at water point i (only i = 1, the keel centre, is used)" if stem == "water_pressure"
-                 else ", at water point i")
-        inputs += real_family(stem, n_points, "input", unit, text + where)
+        used = set(water_points_used(stem, hull))
+        at = " at " if not stem.startswith("water_elevation") else " "
+        inputs += [real(f"{stem}[{i}]", "input", unit, f"{text}{at}water point {i}: {points[i - 1]}"
+                        + ("" if i in used else " (not used)"), 0.0) for i in range(1, n_points + 1)]
     outputs = []
     for j in range(1, n_lines + 1):
-        rest = default_fairlead(j, n_lines)
+        rest = hull.fairleads_m[j - 1]
         for k, axis in enumerate("xyz"):
             outputs.append(real(f"fairlead{j}_{axis}", "output", "m", f"fairlead of line {j}, position {axis}, "
-                                "earth frame", rest[k]))
+                                "earth frame", float(rest[k])))
         for axis in "xyz":
             outputs.append(real(f"fairlead{j}_v{axis}", "output", "m/s", f"fairlead of line {j}, velocity {axis}, "
                                 "earth frame", 0.0))
@@ -184,42 +298,63 @@ def hull_table(n_strips: int = DEFAULT_STRIPS, n_lines: int = DEFAULT_LINES) -> 
         outputs.append(real(name, "output", unit, text, 0.0))
     for (name, _, _), rate, rate_unit in zip(MOTIONS, RATE_NAMES, _RATE_UNITS):
         outputs.append(real(rate, "output", rate_unit, f"d({name})/dt", 0.0))
-    outputs.append(real("wetted_length", "output", "m", "wetted length along the axis, keel to the surface",
-                        ref.HULL_DRAFT_M))
-    for axis in "xyz":
-        outputs += real_family(f"water_point_{axis}", n_points, "output", "m", f"water point i, {axis}, earth frame "
-                               "(i = 1 the keel centre, then the strip centres upwards): where to evaluate the waves")
+    outputs.append(real("wetted_length", "output", "m", "wetted length along the axis of the first member that "
+                        "crosses the surface (a spar's: keel to the surface)", _rest_wetted_length(hull)))
+    rest_points = _rest_points(hull)
+    for c, axis in enumerate("xyz"):
+        outputs += [real(f"water_point_{axis}[{i}]", "output", "m", f"water point {i}, {axis}, earth frame "
+                         f"({points[i - 1]}): where to evaluate the waves", float(rest_points[i - 1, c]))
+                    for i in range(1, n_points + 1)]
     return VariableTable(
         "Hull",
-        "Spar hull: 6-DOF rigid body with hydrostatics and Morison loads on its instantaneous wetted length, "
-        "fairlead forces as inputs",
+        f"Members hull ({len(hull.members)} member{'s' if len(hull.members) != 1 else ''}): 6-DOF rigid body with "
+        "hydrostatics and Morison loads on the instantaneous wetted length of each member, fairlead forces as inputs",
         tuple(params + inputs + outputs),
     )
 
 
-#: physics argument name -> Hull.fmu variable name, so that errors name what the user set
-_FMU_NAMES = {
-    "diameter_m": "diameter", "draft_m": "draft", "mass_kg": "mass", "cg_z_m": "cg_z",
-    "gyration_pitch_m": "gyration_pitch", "gyration_yaw_m": "gyration_yaw", "ca": "ca", "cd": "cd",
-    "cd_heave": "cd_heave", "ca_heave": "ca_heave", "rho_kg_m3": "rho", "g_m_s2": "g", "depth_m": "depth",
-    "max_step_s": "hull_dt", "n_strips": "n_strips",
-}
+def _rest_points(hull: MembersHull) -> np.ndarray:
+    """(N, 3) the water points at rest in still water (the outputs' start values)."""
+    from .member_loads import MemberLoads
+
+    loads = MemberLoads(hull, ref.WATER_DENSITY_KG_M3, ref.GRAVITY_M_S2)
+    try:
+        return loads.water_points(hull.cg_m, np.eye(3), 0.0)
+    except ValueError:          # a hull out of the model's range at rest: its build says so at setup
+        return np.zeros((hull.n_points, 3))
+
+
+# -- from parameters to the physics, and errors back to parameter names --------------------------------
+_FMU_NAMES = {"mass_kg": "mass", "rho_kg_m3": "rho", "g_m_s2": "g", "depth_m": "depth", "max_step_s": "hull_dt"}
 _WATER_NAMES = {"water_velocity_m_s": ("water_vx", "water_vy", "water_vz"),
                 "water_acceleration_m_s2": ("water_ax", "water_ay", "water_az"),
                 "water_dynamic_pressure_Pa": ("water_pressure",), "water_elevation_m": ("water_elevation",),
                 "water_elevation_rate_m_s": ("water_elevation_rate",)}
 _INITIAL = [f"initial_{name}" for name, _, _ in MOTIONS]
 _INITIAL_RATES = [f"initial_{rate}" for rate in RATE_NAMES]
+_MEMBER_FIELD = re.compile(r"^member (\d+) (\w+)")
 
 
 def fmu_name(field: str, index: tuple | None) -> str:
     """The Hull.fmu variable that the physics field (and element index) stands for."""
     stem = field.partition("[")[0]
+    member = _MEMBER_FIELD.match(field)
+    if member:
+        m, name = member.group(1), member.group(2)
+        if name in ("end_a_m", "end_b_m"):
+            return f"member{m}_{name[4]}_{'xyz'[index[0]]}" if index else f"member{m}_{name[4]}_x, _y, _z"
+        stems = {f: s for f, s, _, _ in STATION_FIELDS}
+        if name in stems:
+            return f"member{m}_{stems[name]}[{index[0] + 1}]" if index else f"member{m}_{stems[name]}[k]"
+        return f"member{m}_{name}"
     if stem == "fairleads_m" and index is not None:
         return f"fairlead{index[0] + 1}_{'xyz'[index[1]]}0"
-    if stem == "fairlead_radius_m" and index is not None:
-        j = index[0] + 1
-        return f"radius sqrt(fairlead{j}_x0^2 + fairlead{j}_y0^2)"
+    if stem == "cg_m" and index is not None:
+        return f"cg_{'xyz'[index[0]]}"
+    if stem == "inertia_kg_m2":
+        return ", ".join(INERTIA_NAMES)
+    if stem in ("added_stiffness", "added_damping") and index is not None:
+        return f"{stem}[{index[0] + 1},{index[1] + 1}]"
     if stem == "fairlead_forces_N" and index is not None:
         return f"fairlead{index[0] + 1}_f{'xyz'[index[1]]}"
     if stem in _WATER_NAMES and index is not None:
@@ -252,27 +387,56 @@ def lines_in(parameters: dict) -> int:
     return n
 
 
-def build_hull(parameters: dict, n_strips: int = DEFAULT_STRIPS, n_lines: int | None = None):
-    """The :class:`~.hull_model.HullModel` and its initial state (12,) that the Hull.fmu parameters
-    (name -> value) describe, with ``n_strips`` strips and the fairleads of ``n_lines`` lines
-    (None: as many as the parameters hold, :func:`lines_in`; else they must hold exactly that many).
+def hull_from_parameters(parameters: dict, layout: MembersHull) -> MembersHull:
+    """The :class:`.members.MembersHull` of ``layout``'s members, stations, strips and names with the
+    numbers of the Hull.fmu ``parameters`` (name -> value). InputError naming the Hull.fmu variable."""
+    p = parameters
+    members = []
+    for m, template in enumerate(layout.members, 1):
+        try:
+            stations = {field: [p[f"member{m}_{stem}[{k}]"] for k in range(1, template.n_stations + 1)]
+                        for field, stem, _, _ in STATION_FIELDS}
+            ends = [[p[f"member{m}_{end}_{a}"] for a in "xyz"] for end in "ab"]
+            members.append(Member(str(m), *ends, n_strips=template.n_strips, **stations))
+        except InputError as error:
+            raise fmu_error(InputError(f"member {m} {error.field.split(' ')[-1]}", error.value, error.allowed,
+                                       error.unit, error.index)) from None
+    inertia = np.zeros((3, 3))
+    for name, (i, j) in zip(INERTIA_NAMES, _INERTIA_INDEX):
+        inertia[i, j] = inertia[j, i] = p[name]
+    matrices = {stem: [[p[f"{stem}[{i},{j}]"] for j in range(1, 7)] for i in range(1, 7)]
+                for stem in ("added_stiffness", "added_damping")}
+    fairleads = [[p[f"fairlead{j}_{a}0"] for a in "xyz"] for j in range(1, layout.n_fairleads + 1)]
+    try:
+        hull = MembersHull(tuple(members), p["mass"], [p[f"cg_{a}"] for a in "xyz"], inertia, fairleads, **matrices)
+    except InputError as error:
+        raise fmu_error(error) from None
+    return MembersHull(tuple(Member(t.name, m.end_a_m, m.end_b_m, m.stations_m, m.diameters_m, m.ca, m.cd, m.ca_end,
+                                    m.cd_end, m.n_strips) for t, m in zip(layout.members, hull.members)),
+                       hull.mass_kg, hull.cg_m, hull.inertia_kg_m2, hull.fairleads_m, hull.added_stiffness,
+                       hull.added_damping)
 
-    Raises InputError naming the Hull.fmu variable (``mass``, ``fairlead2_z0``, ...) that is out of range.
+
+def build_hull(parameters: dict, layout: MembersHull | None = None):
+    """The :class:`~.hull_model.HullModel` and its initial state (12,) that the Hull.fmu parameters
+    (name -> value) describe, for the members, stations and strips of ``layout`` (default: the
+    reference spar's, :func:`reference_members_hull`, with as many fairleads as the parameters hold).
+
+    Raises InputError naming the Hull.fmu variable (``mass``, ``fairlead2_z0``, ``member1_diameter[2]``,
+    ...) that is out of range.
     """
     from .hull_model import HullModel
-    from .morison_strips import HullStateError
-    from .spar import Spar
+    from .member_loads import HullStateError
 
     p = parameters
     found = lines_in(p)
-    if n_lines is not None and found != _check_count("n_lines", n_lines):
-        raise ValueError(f"Hull parameters describe {found} fairleads, not n_lines = {n_lines}")
+    if layout is None:
+        layout = reference_members_hull(n_lines=found)
+    elif found != layout.n_fairleads:
+        raise ValueError(f"Hull parameters describe {found} fairleads, not the layout's {layout.n_fairleads}")
+    hull = hull_from_parameters(p, layout)
     try:
-        fairleads = [[p[f"fairlead{j}_{axis}0"] for axis in "xyz"] for j in range(1, found + 1)]
-        spar = Spar(diameter_m=p["diameter"], draft_m=p["draft"], mass_kg=p["mass"], cg_z_m=p["cg_z"],
-                    gyration_pitch_m=p["gyration_pitch"], gyration_yaw_m=p["gyration_yaw"], fairleads_m=fairleads,
-                    ca=p["ca"], cd=p["cd"], cd_heave=p["cd_heave"], ca_heave=p["ca_heave"])
-        model = HullModel(spar, p["rho"], p["g"], p["depth"], n_strips, max_step_s=p["hull_dt"])
+        model = HullModel(hull, p["rho"], p["g"], p["depth"], max_step_s=p["hull_dt"])
         state = model.state_from_motions([p[name] for name in _INITIAL], [p[name] for name in _INITIAL_RATES])
     except InputError as error:
         raise fmu_error(error) from None
@@ -284,17 +448,20 @@ def build_hull(parameters: dict, n_strips: int = DEFAULT_STRIPS, n_lines: int | 
     return model, state
 
 
-def default_parameters(n_strips: int = DEFAULT_STRIPS, n_lines: int = DEFAULT_LINES) -> dict:
-    """The Hull.fmu parameters (name -> default value): the reference spar at rest at its design draft,
-    with ``n_lines`` fairleads (:func:`default_fairlead`)."""
-    return {v.name: v.default for v in hull_table(n_strips, n_lines).select("parameter")}
+def default_parameters(hull: MembersHull | None = None) -> dict:
+    """The Hull.fmu parameters (name -> default value) of ``hull`` (default the reference spar)."""
+    return {v.name: v.default for v in hull_table(hull).select("parameter")}
 
 
-def reference_hull(n_strips: int = DEFAULT_STRIPS, n_lines: int = DEFAULT_LINES, **overrides):
-    """(HullModel, initial state) of the reference case with ``n_lines`` fairleads, Hull.fmu
-    parameters ``overrides`` applied."""
-    defaults = default_parameters(n_strips, n_lines)
-    unknown = set(overrides) - set(defaults)
-    if unknown:
-        raise KeyError(f"Hull has no parameters {sorted(unknown)}")
-    return build_hull({**defaults, **overrides}, n_strips, n_lines)
+def reference_hull(n_strips: int = DEFAULT_STRIPS, n_lines: int = DEFAULT_LINES, **spar_fields):
+    """(HullModel, rest state) of the reference spar with ``n_strips`` strips and ``n_lines``
+    fairleads in the reference water, the :class:`.spar.Spar` fields ``spar_fields`` changed (``ca``,
+    ``cd_heave``, ...); the model keeps its spar (``model.spar``). The same model as the default
+    Hull.fmu's (:func:`build_hull` of :func:`default_parameters`)."""
+    import dataclasses
+
+    from .hull_model import HullModel
+
+    spar = dataclasses.replace(reference_spar(n_lines), **spar_fields)
+    model = HullModel(spar, ref.WATER_DENSITY_KG_M3, ref.GRAVITY_M_S2, ref.WATER_DEPTH_M, n_strips, HULL_DT_S)
+    return model, model.rest_state()

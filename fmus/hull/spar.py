@@ -8,7 +8,7 @@ earth axes and the CG is at (0, 0, ``cg_z_m``) with the keel at z = -``draft_m``
 The hull is modelled from the keel up; its freeboard is not needed (nothing is applied above the
 water) and the hull is taken to stand out of the water at every instant.
 
-Added mass in heave. The strips of :mod:`.morison_strips` carry added mass normal to the axis only;
+Added mass in heave. The strips of :mod:`.member_loads` carry added mass normal to the axis only;
 along the axis the keel disc carries ``a33 = ca_heave rho D^3 / 6``. rho D^3 / 6 = (4/3) rho R^3 is
 half the added mass (8/3) rho R^3 of a thin disc moving broadside in unbounded fluid (Newman,
 Marine Hydrodynamics, 1977, sec. 4.13; DNV-RP-C205 (2021) table A-2): only the keel face of the
@@ -28,7 +28,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from moorcosim.fmus.common.validation import InputError, check_finite, check_positive, check_range
+from moorcosim.fmus.common.validation import InputError, check_finite, check_integer, check_positive, check_range
+
+from .members import Member, MembersHull
 
 __all__ = ["Spar", "FAIRLEAD_RADIUS_TOLERANCE_M", "free_floating_draft_m"]
 
@@ -132,6 +134,21 @@ class Spar:
     def keel_added_mass_kg(self, rho_kg_m3: float) -> float:
         """Heave added mass of the keel disc, a33 = ca_heave rho D^3 / 6, kg (module docstring)."""
         return self.ca_heave * rho_kg_m3 * self.diameter_m ** 3 / 6.0
+
+    def as_members(self, n_strips: int) -> MembersHull:
+        """The spar as a members hull of one member with ``n_strips`` strips (module docstring).
+
+        The member runs from the keel (0, 0, -draft) up to (0, 0, +draft): the spar is taken to stand
+        out of the water at every instant, so its top never wets. Its end coefficients are the keel
+        disc's: cd_end = cd_heave, and ca_end = ca_heave (2 / pi), since a member's end added mass is
+        ca_end rho pi D^3 / 12 (:mod:`.members`) and the keel's ca_heave rho D^3 / 6.
+        """
+        member = Member("spar", (0.0, 0.0, -self.draft_m), (0.0, 0.0, self.draft_m), (0.0, 2.0 * self.draft_m),
+                        (self.diameter_m, self.diameter_m), ca=self.ca, cd=self.cd,
+                        ca_end=self.ca_heave * 2.0 / math.pi, cd_end=self.cd_heave,
+                        n_strips=check_integer("n_strips", n_strips, low=1))
+        return MembersHull((member,), self.mass_kg, (0.0, 0.0, self.cg_z_m), np.diag(self.inertia_body_kg_m2),
+                           self.fairleads_m)
 
 
 def free_floating_draft_m(spar: Spar, rho_kg_m3: float) -> float:

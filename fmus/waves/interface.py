@@ -10,9 +10,9 @@ from ..common.validation import InputError, check_integer
 from ..common.variables import VariableTable, integer, real, real_family
 
 #: Query points of the default build, enough for one Waves.fmu to serve the whole coupled spar: the
-#: hull's 40 water points (39 strips and the keel) and 4 water nodes on each of the 4 lines;
-#: ``moorcosim build-fmus --waves-points N`` changes it.
-DEFAULT_POINTS = 56
+#: hull's 41 water points (its keel and top stations and 39 strips) and 4 water nodes on each of the
+#: 4 lines; ``moorcosim build-fmus --waves-points N`` changes it.
+DEFAULT_POINTS = 57
 #: Levels available to a piecewise-linear current profile.
 CURRENT_LEVELS = 8
 

@@ -20,11 +20,12 @@ Call order per macro step t_k -> t_{k+1} (groups, Gauss-Seidel): [hull or motion
 [waves].
 
 * hull <- lines: ``line{j}.fairlead_f{x,y,z} -> hull.fairlead{j}_f{x,y,z}`` (value: the forces at t_k);
-  hull <- waves, point for point i = 1..P (P = 40 hull water points): ``velocity_{x,y,z}[i] ->
-  water_v{x,y,z}[i]``, ``acceleration_* -> water_a*``, and where the hull uses them
-  (:func:`moorcosim.fmus.hull.interface.water_points_used`) ``dynamic_pressure[1] -> water_pressure[1]``,
-  ``elevation[P] -> water_elevation[P]``, ``elevation_rate[P] -> water_elevation_rate[P]`` (the
-  water at t_k at the hull's points of t_k).
+  hull <- waves, point for point i = 1..P (P hull water points, 41 for the reference spar):
+  ``velocity_{x,y,z}[i] -> water_v{x,y,z}[i]``, ``acceleration_* -> water_a*``, and where the hull
+  uses them (:func:`moorcosim.fmus.hull.interface.water_points_used`) ``dynamic_pressure[i] ->
+  water_pressure[i]`` (the faces and tapers: for the spar its keel, i = 1), ``elevation[i] ->
+  water_elevation[i]``, ``elevation_rate[i] -> water_elevation_rate[i]`` (each member's top strip: for
+  the spar i = P) (the water at t_k at the hull's points of t_k).
 * lines <- hull (or motion): dynamic lines ``fairlead{j}_{x,y,z} -> fairlead_{x,y,z}`` *previous*
   (x_k) and *secant* into ``fairlead_v{x,y,z}`` ((x_{k+1} - x_k) / h), so each line moves on the chord
   from x_k to x_{k+1} over the step; a quasi-static line is direct feedthrough, so it takes the
@@ -210,12 +211,15 @@ def _indexed_plain(model_description, prefix: str, suffix: str) -> int:
     return n
 
 
-def connections(lines, strategy: Strategy, hull_points: int, line_nodes: int) -> list[Connection]:
+def connections(lines, strategy: Strategy, hull, line_nodes: int) -> list[Connection]:
     """The connections of an analysis (module docstring); the motion source is "hull" or "motion".
 
     ``lines``: the line count n (lines 1..n), or the numbers of the lines in the run (a damaged
-    condition leaves some out: their hull fairleads stay unconnected and carry no force)."""
+    condition leaves some out: their hull fairleads stay unconnected and carry no force); ``hull``:
+    the :class:`moorcosim.fmus.hull.members.MembersHull` of Hull.fmu (its water points), or None
+    without a hull."""
     source = "hull" if strategy.hull else "motion"
+    hull_points = hull.n_points if strategy.hull else 0
     out = []
     numbers = range(1, lines + 1) if isinstance(lines, int) else lines
     for j in numbers:
@@ -232,8 +236,8 @@ def connections(lines, strategy: Strategy, hull_points: int, line_nodes: int) ->
     if strategy.hull:
         for i in range(1, hull_points + 1):
             out += [Connection("hull", f"water_point_{a}[{i}]", "waves", f"query_{a}[{i}]") for a in AXES]
-        for w, t in WAVES_TO_HULL:  # only the inputs the hull uses (the pressure at the keel, the surface at the top)
-            out += [Connection("waves", f"{w}[{i}]", "hull", f"{t}[{i}]") for i in water_points_used(t, hull_points)]
+        for w, t in WAVES_TO_HULL:  # only the inputs the hull uses (the pressure at the faces, the surface at the tops)
+            out += [Connection("waves", f"{w}[{i}]", "hull", f"{t}[{i}]") for i in water_points_used(t, hull)]
     return out
 
 
@@ -305,7 +309,11 @@ def plan_analysis(system: System, case: str | Case, analysis: str, duration_s: f
     else:  # dynamic lines start at rest in their own static shape, drag of the current included
         equilibrium = solve_equilibrium(system, c, line_model="finite_elements" if dynamic else "catenary")
     fmu_dir = Path(fmu_dir)
+    hull = system.members_hull() if strategy.hull else None
     hull_points = _indexed(read_model_description(str(fmu_dir / "Hull.fmu")), "water_point_x") if strategy.hull else 0
+    if strategy.hull and hull_points != hull.n_points:
+        raise ValueError(f"Hull.fmu in {fmu_dir} has {hull_points} water points; the hull of {system.source} has "
+                         f"{hull.n_points}: rebuild it with `moorcosim build-fmus --system {system.source}`")
     line_nodes = _indexed(read_model_description(str(fmu_dir / "MooringLine.fmu")), "water_node_x") if dynamic else 0
     n_lines = len(system.layout.lines)
     active = c.active_lines(system)
@@ -331,7 +339,7 @@ def plan_analysis(system: System, case: str | Case, analysis: str, duration_s: f
     lines = [f"line{line.number}" for line in active]
     groups = (("hull" if strategy.hull else "motion",), tuple(lines), ("waves",))
     return AnalysisPlan(analysis, c.name, strategy, equilibrium, tuple(instances),
-                        tuple(connections([line.number for line in active], strategy, hull_points, line_nodes)),
+                        tuple(connections([line.number for line in active], strategy, hull, line_nodes)),
                         groups, h, steps, None if strategy.hull else motion, tuple(c.removed_lines))
 
 

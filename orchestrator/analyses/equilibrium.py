@@ -6,14 +6,14 @@ pitch), the others held at 0 (enough for collinear waves and current on a symmet
 ``dofs`` to solve more, up to all six). At rest (no velocity) the residual is, earth frame, about
 the CG c(q)::
 
-    F(q) = F_w(q) - m g e_z + sum_j F_j(p_j(q))                            = 0   (N)
-    M(q) = M_w(q)           + sum_j (p_j(q) - c(q)) x F_j(p_j(q))           = 0   (N m)
+    F(q) = F_w(q) - m g e_z + sum_j F_j(p_j(q)) - (K q)_{1..3}                  = 0   (N)
+    M(q) = M_w(q)           + sum_j (p_j(q) - c(q)) x F_j(p_j(q)) - (K q)_{4..6} = 0   (N m)
 
 * F_w, M_w: the hull library's water loads (:meth:`moorcosim.fmus.hull.hull_model.HullModel.loads`)
   in the displaced pose: buoyancy of the instantaneous submerged geometry at its centroid (no
-  linear GM) and the steady drag of the case's current on the strips and the keel disc,
+  linear GM) and the steady drag of the case's current on the strips and the faces,
   (1/2) rho Cd D |u_n| u_n per unit length, u the uniform current at every water point (still
-  surface, no waves);
+  surface, no waves); K the hull's additional stiffness (HydroDyn's AddCLin);
 * F_j: the force of line j on its fairlead p_j(q) = c(q) + R(q) b_j, the quasi-static line model
   of MooringLine.fmu (:func:`moorcosim.fmus.mooring_line.interface.build_line`: the elastic
   catenary, of several segments with their joint loads for a composition). The lines a case
@@ -23,9 +23,9 @@ the CG c(q)::
   own finite-element static shapes in the case's current, so a dynamic analysis with current
   starts at rest (the coupled analysis uses it).
 
-Solved with ``scipy.optimize.root`` (MINPACK hybrd) on F / (m g) and M / (m g T) (T the design
-draft), from q = 0 (the catenary lines) or from the catenary equilibrium (the finite-element
-lines); :class:`EquilibriumError` if it does not converge.
+Solved with ``scipy.optimize.root`` (MINPACK hybrd) on F / (m g) and M / (m g T) (T the draft:
+the depth of the hull's deepest point at rest), from q = 0 (the catenary lines) or from the
+catenary equilibrium (the finite-element lines); :class:`EquilibriumError` if it does not converge.
 """
 from __future__ import annotations
 
@@ -37,7 +37,7 @@ import numpy as np
 from scipy.optimize import root
 
 from moorcosim.fmus.hull.hull_model import WaterKinematics
-from moorcosim.fmus.hull.interface import RATE_NAMES, build_hull
+from moorcosim.fmus.hull.interface import RATE_NAMES, build_hull, hull_parameters
 from moorcosim.fmus.mooring_line.interface import build_line
 from moorcosim.fmus.mooring_line.rod_line import RodLine, Seabed
 from moorcosim.fmus.waves.current import CurrentProfile
@@ -98,20 +98,14 @@ def hull_fmu_parameters(system: System, case: str | Case, initial_state=None) ->
     through the water inputs): ``case`` is checked to exist.
     """
     system.case(case)
-    h, env = system.hull, system.environment
+    env = system.environment
     offsets = np.zeros(6) if initial_state is None else np.asarray(
         initial_state.offsets if isinstance(initial_state, Equilibrium) else initial_state, dtype=float)
     if offsets.shape != (6,):
         raise ValueError(f"initial_state must give 6 offsets ({', '.join(DOFS)}), not shape {offsets.shape}")
-    parameters = {
-        "diameter": h.diameter_m, "draft": h.draft_m, "mass": h.mass_kg, "cg_z": h.cg_z_m,
-        "gyration_pitch": h.pitch_gyration_m, "gyration_yaw": h.yaw_gyration_m, "ca": h.ca, "cd": h.cd_transverse,
-        "cd_heave": h.cd_heave, "ca_heave": h.ca_heave, "rho": env.rho_kg_m3, "g": env.g_m_s2,
-        "depth": env.depth_m, "hull_dt": system.analysis.macro_step_s,
-    }
-    for line in system.layout.lines:
-        for axis, value in zip("xyz", line.fairlead_m):
-            parameters[f"fairlead{line.number}_{axis}0"] = value
+    parameters = hull_parameters(system.members_hull())
+    parameters.update({"rho": env.rho_kg_m3, "g": env.g_m_s2, "depth": env.depth_m,
+                       "hull_dt": system.analysis.macro_step_s})
     for name, value in zip(DOFS, offsets):
         parameters[f"initial_{name}"] = float(value)
     for name in RATE_NAMES:
@@ -169,7 +163,7 @@ class StaticLoads:
         c = system.case(case)
         self.system, self.case = system, c
         env = system.environment
-        self.model, _ = build_hull(hull_fmu_parameters(system, c), system.hull.n_strips)
+        self.model, _ = build_hull(hull_fmu_parameters(system, c), system.members_hull())
         speed, heading = c.current.speed_m_s, c.current.heading_rad
         self.active = c.active_lines(system)
         if line_model == "catenary":
@@ -197,8 +191,9 @@ class StaticLoads:
             forces[line.number - 1] = model_line.solve(fairleads[line.number - 1]).fairlead_force_N
         hydro = model.loads(state, self.water)
         cg = state[:3]
-        force = hydro.force_N + forces.sum(axis=0) - [0.0, 0.0, self.weight_N]
-        moment = hydro.moment_Nm + np.cross(fairleads - cg, forces).sum(axis=0)
+        added = -model.hull.added_stiffness @ np.asarray(offsets, dtype=float)   # -K q (the hull's added matrix)
+        force = hydro.force_N + forces.sum(axis=0) - [0.0, 0.0, self.weight_N] + added[:3]
+        moment = hydro.moment_Nm + np.cross(fairleads - cg, forces).sum(axis=0) + added[3:]
         return np.r_[force, moment], fairleads, forces
 
 

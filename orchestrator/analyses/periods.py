@@ -35,6 +35,7 @@ from pathlib import Path
 
 import numpy as np
 
+from moorcosim.fmus.hull.rigid_body import rotation_matrix
 from moorcosim.orchestrator.analyses.equilibrium import DOFS, StaticLoads, solve_equilibrium
 from moorcosim.orchestrator.system.file import Case, System
 
@@ -87,9 +88,11 @@ def mass_matrix(system: System, case: str | Case, offsets) -> np.ndarray:
     static = StaticLoads(system, case)
     model = static.model
     state = model.state_from_motions(offsets)
-    h = system.hull
-    inertia = h.mass_kg * np.array([h.pitch_gyration_m ** 2, h.pitch_gyration_m ** 2, h.yaw_gyration_m ** 2])
-    rigid = np.diag(np.r_[np.full(3, h.mass_kg), inertia])
+    body = model.hull
+    rotation = rotation_matrix(np.asarray(offsets, dtype=float)[3:])
+    rigid = np.zeros((6, 6))
+    rigid[:3, :3] = body.mass_kg * np.eye(3)
+    rigid[3:, 3:] = rotation @ body.inertia_kg_m2 @ rotation.T      # about the CG, earth frame
     return rigid + np.asarray(model.loads(state, static.water).added_mass, dtype=float)
 
 

@@ -15,12 +15,13 @@ each, as a host would) and steps it, which compiles its numba kernels into the m
 build-fmus`` does it after building unless ``--no-compile``. Kernel sets already compiled are
 skipped, so it costs nothing the second time.
 
-The FMUs of a system. :func:`fmu_sizes` gives the build options a system needs (its lines, hull
-strips and the waves' query points); :func:`build_fmus_in_child` builds them in a child process and
+The FMUs of a system. :func:`fmu_sizes` gives the build options a system needs (its hull, its
+lines and the waves' query points); :func:`build_fmus_in_child` builds them in a child process and
 :func:`build_and_compile` also compiles the kernels: what a study, an export and a design set call.
 """
 from __future__ import annotations
 
+import hashlib
 import json
 import shutil
 import subprocess
@@ -53,14 +54,17 @@ class FmuRecipe:
     @property
     def module_name(self) -> str:
         """The slave's module name in the FMU: the script's stem, and the build-time arguments that
-        differ from their defaults (``hull_slave_n_lines9``), so that FMUs of different sizes can
-        live in one process (module docstring)."""
-        changed = [f"{key}{value}" for key, value in self.build_args.items() if self.defaults.get(key) != value]
+        differ from their defaults (``hull_slave_n_lines9``; a text argument by the first 12 hex digits of
+        its SHA-256, ``hull_slave_hull3f2a...``), so that FMUs of different sizes can live in one process
+        (module docstring)."""
+        changed = [f"{key}{hashlib.sha256(value.encode()).hexdigest()[:12] if isinstance(value, str) else value}"
+                   for key, value in self.build_args.items() if self.defaults.get(key) != value]
         return "_".join([self.slave.stem] + changed)
 
 
 def recipes(waves_points: int, line_water_nodes: int, line_node_outputs: int, hull_strips: int,
-            hull_lines: int = DEFAULT_LINES, line_segments: int = DEFAULT_SEGMENT_OUTPUTS) -> list[FmuRecipe]:
+            hull_lines: int = DEFAULT_LINES, line_segments: int = DEFAULT_SEGMENT_OUTPUTS,
+            hull: str = "") -> list[FmuRecipe]:
     """The FMUs that exist so far, with these build-time sizes (:func:`build_fmus`)."""
     return [
         FmuRecipe("Waves", PHYSICS_PACKAGE / "waves" / "waves_slave.py", {"n_points": waves_points}, {},
@@ -69,8 +73,9 @@ def recipes(waves_points: int, line_water_nodes: int, line_node_outputs: int, hu
                   {"water_nodes": line_water_nodes, "node_outputs": line_node_outputs, "segment_outputs": line_segments},
                   {"canGetAndSetFMUstate": True}, {"water_nodes": DEFAULT_WATER_NODES, "node_outputs": 0,
                                                   "segment_outputs": DEFAULT_SEGMENT_OUTPUTS}),
-        FmuRecipe("Hull", PHYSICS_PACKAGE / "hull" / "hull_slave.py", {"n_strips": hull_strips, "n_lines": hull_lines},
-                  {"canGetAndSetFMUstate": True}, {"n_strips": DEFAULT_STRIPS, "n_lines": DEFAULT_LINES}),
+        FmuRecipe("Hull", PHYSICS_PACKAGE / "hull" / "hull_slave.py",
+                  {"hull": hull} if hull else {"n_strips": hull_strips, "n_lines": hull_lines},
+                  {"canGetAndSetFMUstate": True}, {"hull": "", "n_strips": DEFAULT_STRIPS, "n_lines": DEFAULT_LINES}),
     ]
 
 
@@ -83,18 +88,21 @@ def _stage_package(staging: Path) -> Path:
 
 def build_fmus(out_dir: str | Path, waves_points: int = DEFAULT_POINTS, line_water_nodes: int = DEFAULT_WATER_NODES,
                line_node_outputs: int = 0, hull_strips: int = DEFAULT_STRIPS,
-               hull_lines: int = DEFAULT_LINES, line_segments: int = DEFAULT_SEGMENT_OUTPUTS) -> list[Path]:
+               hull_lines: int = DEFAULT_LINES, line_segments: int = DEFAULT_SEGMENT_OUTPUTS,
+               hull: str = "") -> list[Path]:
     """Build every FMU into ``out_dir``; return the paths of the ``.fmu`` files.
 
-    ``waves_points``: query points of Waves.fmu (default 56: the hull's 40 water points and 4 water
+    ``waves_points``: query points of Waves.fmu (default 57: the hull's 41 water points and 4 water
     nodes on each of 4 lines, so one Waves.fmu serves the coupled spar); ``line_water_nodes``: top
     nodes of MooringLine.fmu that take water kinematics; ``line_node_outputs``: 0, or the number of
     node-position outputs of MooringLine.fmu (then it must equal n_elements + 1 at run time);
-    ``hull_strips``: Morison strips of Hull.fmu (it has hull_strips + 1 water points); ``hull_lines``:
-    mooring lines of Hull.fmu (fairleads 1..hull_lines; default 4, the reference case; other counts
-    have evenly spread default fairleads, :func:`moorcosim.fmus.hull.interface.default_fairlead`);
-    ``line_segments``: the segments of MooringLine.fmu whose extremes it outputs (default 3: a line
-    of up to 3 segments; a line of more is refused at run time).
+    ``hull``: the members hull of Hull.fmu, a :meth:`moorcosim.fmus.hull.members.MembersHull.to_dict`
+    as JSON (its layout, its lines and its numbers as the defaults), or "" for the reference spar with
+    ``hull_strips`` Morison strips (hull_strips + 2 water points) and ``hull_lines`` mooring lines
+    (fairleads 1..hull_lines; default 4, the reference case; other counts have evenly spread default
+    fairleads, :func:`moorcosim.fmus.hull.interface.default_fairlead`); ``line_segments``: the
+    segments of MooringLine.fmu whose extremes it outputs (default 3: a line of up to 3 segments; a
+    line of more is refused at run time).
     The compiled kernels serve every size: they take the counts from their arrays' shapes.
     """
     for name, value, low in (("waves_points", waves_points, 1), ("line_water_nodes", line_water_nodes, 0),
@@ -102,6 +110,10 @@ def build_fmus(out_dir: str | Path, waves_points: int = DEFAULT_POINTS, line_wat
                              ("hull_lines", hull_lines, 1), ("line_segments", line_segments, 1)):
         if not isinstance(value, int) or isinstance(value, bool) or value < low:
             raise ValueError(f"{name} = {value!r} is out of range: must be a whole number >= {low}")
+    if hull:
+        from moorcosim.fmus.hull.interface import build_time_hull
+
+        build_time_hull(hull)   # an InputError naming the bad field now, not when the FMU loads
 
     from pythonfmu import FmuBuilder
 
@@ -119,7 +131,7 @@ def build_fmus(out_dir: str | Path, waves_points: int = DEFAULT_POINTS, line_wat
         with tempfile.TemporaryDirectory(prefix="moorcosim_build_") as tmp:
             package = _stage_package(Path(tmp))
             for recipe in recipes(waves_points, line_water_nodes, line_node_outputs, hull_strips, hull_lines,
-                                  line_segments):
+                                  line_segments, hull):
                 script = recipe.slave
                 if recipe.module_name != script.stem:   # non-default sizes: the slave under its own name
                     (Path(tmp) / "slaves").mkdir(exist_ok=True)
@@ -213,13 +225,13 @@ def compile_kernels(fmu_dir: str | Path, workers: int = 2, log=print, names=tupl
 
 
 def fmu_sizes(system) -> list[str]:
-    """The ``build-fmus`` size options for ``system``: its hull strips and lines, the waves' query
-    points for the coupled analysis (the hull's n_strips + 1 water points and the default water
-    nodes of every line), and the segments of its longest composition (at least the default 3)."""
-    strips, lines = system.hull.n_strips, len(system.layout.lines)
-    points = strips + 1 + lines * DEFAULT_WATER_NODES
+    """The ``build-fmus`` options for ``system``: its hull (members, strips, lines and numbers, as
+    JSON), the waves' query points for the coupled analysis (the hull's water points and the default
+    water nodes of every line), and the segments of its longest composition (at least the default 3)."""
+    hull = system.members_hull()
+    points = hull.n_points + len(system.layout.lines) * DEFAULT_WATER_NODES
     segments = max(len(line.composition.segments) for line in system.layout.lines)
-    return ["--hull-strips", str(strips), "--hull-lines", str(lines), "--waves-points", str(points),
+    return ["--hull-json", json.dumps(hull.to_dict(), separators=(",", ":")), "--waves-points", str(points),
             "--line-segments", str(max(segments, DEFAULT_SEGMENT_OUTPUTS))]
 
 

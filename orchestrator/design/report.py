@@ -117,6 +117,14 @@ def case_labels(runs) -> dict[str, str]:
     return {lc: ", ".join(parts[k](r) for k in varying) for lc, r in by_case.items()}
 
 
+def _hull_words(hull) -> str:
+    """The hull in a few words: a spar's diameter and draft, or a members hull's members and draft."""
+    if hull.kind == "spar":
+        return f"hull diameter {hull.diameter_m:g} m, draft {hull.draft_m:g} m"
+    count = len(hull.members)
+    return f"a hull of {count} member{'s' if count != 1 else ''}, draft {hull.draft_m:.4g} m, mass {hull.mass_kg:.4g} kg"
+
+
 # ------------------------------------------------------------------------------ figures
 def _layout_figure(system, design) -> dict:
     import matplotlib.pyplot as plt
@@ -128,7 +136,14 @@ def _layout_figure(system, design) -> dict:
         ax.plot([f[0], a[0]], [f[1], a[1]], "-", color="0.4", lw=1)
         ax.plot(a[0], a[1], "v", color="C3", ms=6)
         ax.annotate(str(line.number), (a[0], a[1]), textcoords="offset points", xytext=(5, 5), fontsize=9)
-    ax.add_patch(plt.Circle((0, 0), system.hull.diameter_m / 2, color="C0", alpha=0.6))
+    for member in system.members_hull().members:  # each wet member's plan: a disc (upright) or a band
+        if not member.n_strips:
+            continue
+        a, b, d = member.end_a_m, member.end_b_m, float(member.diameters_m.max())
+        if math.hypot(*(b - a)[:2]) < 0.5 * d:
+            ax.add_patch(plt.Circle((a[0], a[1]), d / 2, color="C0", alpha=0.6))
+        else:
+            ax.plot([a[0], b[0]], [a[1], b[1]], "-", color="C0", alpha=0.6, lw=2, solid_capstyle="butt")
     arrows = [(h, "C0", f"waves towards {h:g} deg") for h in design.headings_deg]
     for c in design.currents:
         if c.speed_m_s > 0:
@@ -303,9 +318,9 @@ def _inputs_section(system, design) -> dict:
                _value(line.anchor_radius_m, "m"), _value(line.pretension_N, "N") if line.pretension_N is not None
                else "–"] for line in system.layout.lines]
     return {"id": "inputs", "title": "Inputs", "banners": [],
-            "text": f"{system.title}. Water depth {env.depth_m:g} m; hull diameter {system.hull.diameter_m:g} m, draft "
-                    f"{system.hull.draft_m:g} m; ramp {system.analysis.ramp_s:g} s, macro step "
-                    f"{system.analysis.macro_step_s:g} s; each run {design.duration_s:g} s after the ramp. The offset is "
+            "text": f"{system.title}. Water depth {env.depth_m:g} m; " + _hull_words(system.hull)
+                    + f"; ramp {system.analysis.ramp_s:g} s, macro step {system.analysis.macro_step_s:g} s; each run "
+                    f"{design.duration_s:g} s after the ramp. The offset is "
                     "the horizontal distance of the hull's CG from its position at rest (no waves, wind or current), "
                     "in m; the six motions are those of the CG from the same position (surge, sway, heave in m; roll, "
                     "pitch, yaw in deg).",

@@ -519,7 +519,9 @@ def moordyn_to_system_text(md: MoorDynInput, template=None, snap_fairleads_m: fl
         moorings = line_compositions(md, rho, g)
 
     hull = template_system.hull
-    radius_hull, draft = hull.diameter_m / 2.0, hull.draft_m
+    # a spar's fairleads are on its surface; a members hull's may be anywhere on the rigid body
+    on_surface = hull.kind == "spar"
+    radius_hull, draft = (hull.diameter_m / 2.0, hull.draft_m) if on_surface else (0.0, hull.draft_m)
     notes, problems, placed, radius_off = [], [], [], []
     for n, m in enumerate(moorings, 1):
         anchor_id, top_id = m.point_ids[0], m.point_ids[-1]
@@ -530,7 +532,7 @@ def moordyn_to_system_text(md: MoorDynInput, template=None, snap_fairleads_m: fl
         offset = _body_offset(md, m, top_id)
         fairlead = tuple(float(a) + float(b) for a, b in zip(m.fairlead_m, offset))
         r = math.hypot(fairlead[0], fairlead[1])
-        off = abs(r - radius_hull)
+        off = abs(r - radius_hull) if on_surface else 0.0
         where = (f"line {n}: fairlead (point {top_id}, {m.fairlead_attachment}"
                  + (f", body at {tuple(offset)}" if m.fairlead_body is not None else "") + ")")
         if off > _FAIRLEAD_TOLERANCE_M and off <= snap_fairleads_m and r > 0.0:
@@ -542,14 +544,15 @@ def moordyn_to_system_text(md: MoorDynInput, template=None, snap_fairleads_m: fl
             problems.append(f"{where} at ({fairlead[0]:.6g}, {fairlead[1]:.6g}, {fairlead[2]:.6g}) m has radius "
                             f"{r:.6g} m from the hull's axis, but the template's hull has D/2 = {radius_hull:g} m "
                             f"(they must agree to {_FAIRLEAD_TOLERANCE_M * 1e3:g} mm)")
-        if not -draft <= fairlead[2] <= 0.0:
+        if on_surface and not -draft <= fairlead[2] <= 0.0:
             problems.append(f"{where} at z = {fairlead[2]:.6g} m is not on the template's hull: -draft = {-draft:g} m "
                             "<= z <= 0")
         placed.append((m, anchor, fairlead))
     if problems:
         raise MoorDynConversionError(
-            f"{src}: its fairleads and anchors do not fit the template {template_path} (hull diameter "
-            f"{hull.diameter_m:g} m, draft {draft:g} m; water depth {depth:g} m from the file):\n  "
+            f"{src}: its fairleads and anchors do not fit the template {template_path} ("
+            + (f"hull diameter {hull.diameter_m:g} m, " if on_surface else "a members hull, ")
+            + f"draft {draft:g} m; water depth {depth:g} m from the file):\n  "
             + "\n  ".join(problems)
             + "\nGive a template (--template) whose hull matches the file's fairleads: a system file with "
             "hull.diameter_m = 2 x the fairlead radius and hull.draft_m at or below the deepest fairlead"

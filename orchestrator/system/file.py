@@ -5,8 +5,10 @@ A system file (the reference case is ``examples/jip_spar.toml``) has the tables
 * ``[environment]`` ``depth_m``, ``rho_kg_m3``, ``g_m_s2``; ``[environment.sea]`` ``spectrum``
   (``"jonswap"``), ``hs_m``, ``tp_s``, ``gamma``, ``heading_deg``, ``n_components``;
   ``[environment.current]`` ``speed_m_s``, ``heading_deg`` (uniform over depth);
-* ``[hull]`` ``diameter_m``, ``draft_m``, ``mass_kg``, ``cg_z_m``, ``pitch_gyration_m``,
-  ``yaw_gyration_m``, ``ca``, ``ca_heave``, ``cd_transverse``, ``cd_heave``, ``n_strips``;
+* ``[hull]`` a spar (``kind = "spar"``, the default): ``diameter_m``, ``draft_m``, ``mass_kg``,
+  ``cg_z_m``, ``pitch_gyration_m``, ``yaw_gyration_m``, ``ca``, ``ca_heave``, ``cd_transverse``,
+  ``cd_heave``, ``n_strips``; or a hull of members (``kind = "members"``:
+  :mod:`~moorcosim.orchestrator.system.hulls`);
 * ``[line_types.<name>]`` ``length_m``, ``mass_per_length_kg_m``, ``ea_N``, ``diameter_m``,
   ``bending_stiffness_N_m2``, ``cd_normal``, ``cd_tangential``, ``ca_normal`` (one table per type);
 * ``[layout]`` ``line_type``, ``azimuths_deg`` (one per line: lines 1..n), ``fairlead_radius_m``,
@@ -75,9 +77,11 @@ from moorcosim.fmus.mooring_line.composition import LineComposition
 from moorcosim.fmus.mooring_line.interface import MODES
 from moorcosim.fmus.mooring_line.line_type import LineType
 from moorcosim.orchestrator.system import lines as system_lines
+from moorcosim.orchestrator.system.hulls import MembersHullSpec, parse_members_hull, rest_hydrostatics
 
 __all__ = [
-    "SystemFileError", "SeaState", "Current", "Environment", "Hull", "Seabed", "Line", "Layout", "Analysis",
+    "SystemFileError", "SeaState", "Current", "Wind", "Environment", "Hull", "MembersHullSpec", "Seabed", "Line", "Layout",
+    "Analysis",
     "Case", "System", "load_system", "loads_system", "parse_system", "waves_fmu_parameters",
     "line_fmu_parameters",
 ]
@@ -127,6 +131,20 @@ class Current:
 
 
 @dataclass(frozen=True)
+class Wind:
+    """A case's wind as a RAFT case row gives it: mean hub-height ``speed_m_s`` (>= 0) towards
+    ``heading_rad``, ``turbulence`` (a number, e.g. 0.1, or an IEC class such as "2B_NTM"),
+    ``turbine_status`` (e.g. "operating", "parked") and ``yaw_misalign_rad``. Read and kept, not
+    yet loading the hull (no aerodynamics in moorcosim)."""
+
+    speed_m_s: float
+    heading_rad: float = 0.0
+    turbulence: float | str = 0.0
+    turbine_status: str = ""
+    yaw_misalign_rad: float = 0.0
+
+
+@dataclass(frozen=True)
 class Environment:
     """Water depth (flat seabed at z = -depth_m), density, gravity, and the base sea and current
     (each case may override the sea and the current)."""
@@ -159,6 +177,20 @@ class Hull:
     cd_transverse: float
     cd_heave: float
     n_strips: int
+
+    kind = "spar"
+
+    def spar(self, fairleads_m):
+        """The physics spar (:class:`moorcosim.fmus.hull.spar.Spar`) with these fairleads ((k, 3), m)."""
+        from moorcosim.fmus.hull.spar import Spar
+
+        return Spar(diameter_m=self.diameter_m, draft_m=self.draft_m, mass_kg=self.mass_kg, cg_z_m=self.cg_z_m,
+                    gyration_pitch_m=self.pitch_gyration_m, gyration_yaw_m=self.yaw_gyration_m, fairleads_m=fairleads_m,
+                    ca=self.ca, cd=self.cd_transverse, cd_heave=self.cd_heave, ca_heave=self.ca_heave)
+
+    def members_hull(self, fairleads_m):
+        """The spar as a members hull of one member (:meth:`moorcosim.fmus.hull.spar.Spar.as_members`)."""
+        return self.spar(fairleads_m).as_members(self.n_strips)
 
 
 @dataclass(frozen=True)
@@ -253,6 +285,7 @@ class Case:
     removed_lines: tuple[int, ...] = ()
     broken_line: int | None = None
     break_time_s: float | None = None
+    wind: Wind | None = None
 
     def active_lines(self, system: "System") -> tuple["Line", ...]:
         """The lines of ``system`` that are in this case (all but the removed ones)."""
@@ -266,7 +299,7 @@ class System:
     title: str
     source: str
     environment: Environment
-    hull: Hull
+    hull: Hull | MembersHullSpec
     line_types: tuple[tuple[str, LineType], ...]
     layout: Layout
     analysis: Analysis
@@ -283,6 +316,11 @@ class System:
         properties equal, or None."""
         key = dataclasses.replace(line_type, length_m=1.0)
         return next((name for name, t in self.type_tables if t == key), None)
+
+    def members_hull(self):
+        """The hull as the physics takes it (:class:`moorcosim.fmus.hull.members.MembersHull`), with the
+        layout's fairleads."""
+        return self.hull.members_hull([line.fairlead_m for line in self.layout.lines])
 
     @property
     def case_names(self) -> tuple[str, ...]:
@@ -342,8 +380,8 @@ _TOP_KEYS = ("title", "environment", "hull", "line_types", "compositions", "layo
 _ENVIRONMENT_KEYS = ("depth_m", "rho_kg_m3", "g_m_s2", "sea", "current")
 _SEA_KEYS = ("spectrum", "hs_m", "tp_s", "gamma", "heading_deg", "n_components")
 _CURRENT_KEYS = ("speed_m_s", "heading_deg")
-_HULL_KEYS = ("diameter_m", "draft_m", "mass_kg", "cg_z_m", "pitch_gyration_m", "yaw_gyration_m", "ca", "ca_heave",
-              "cd_transverse", "cd_heave", "n_strips")
+_HULL_KEYS = ("kind", "diameter_m", "draft_m", "mass_kg", "cg_z_m", "pitch_gyration_m", "yaw_gyration_m", "ca",
+              "ca_heave", "cd_transverse", "cd_heave", "n_strips")
 _LINE_TYPE_KEYS = ("length_m", "mass_per_length_kg_m", "ea_N", "diameter_m", "bending_stiffness_N_m2", "cd_normal",
                    "cd_tangential", "ca_normal", "ca_tangential", "mbl_N", "drag_diameter_m")
 _LAYOUT_KEYS = ("line_type", "composition", "azimuths_deg", "group_azimuths_deg", "lines_per_group",
@@ -354,7 +392,8 @@ _PATTERN_KEYS = ("line_type", "composition", "azimuths_deg", "group_azimuths_deg
                  "group_spacing_deg", "fairlead_radius_m", "fairlead_z_m", "pretension_N", "anchor_radius_m")
 _SEABED_KEYS = ("stiffness_N_m2", "damping_N_s_m2", "friction")
 _ANALYSIS_KEYS = ("macro_step_s", "line_step_s", "duration_s", "ramp_s", "output_interval_s", "elements", "seed")
-_CASE_KEYS = ("description", "sea", "current", "remove_lines", "break_line", "break_time_s")
+_CASE_KEYS = ("description", "sea", "current", "wind", "remove_lines", "break_line", "break_time_s")
+_WIND_KEYS = ("speed_m_s", "heading_deg", "turbulence", "turbine_status", "yaw_misalign_deg")
 
 _MISSING = object()
 
@@ -584,8 +623,22 @@ class _Parser:
             return None
         return Environment(depth, rho, g, sea, current)
 
-    def hull(self, data: dict) -> Hull | None:
+    def hull(self, data: dict) -> Hull | MembersHullSpec | None:
         p = "hull"
+        raw = data.get("hull")
+        kind = raw.get("kind", "spar") if isinstance(raw, dict) else "spar"
+        if kind not in ("spar", "members"):
+            self.problem(f"hull.kind = {kind!r}: must be 'spar' (the default) or 'members'"
+                         + _suggest(str(kind), ("spar", "members"), " (did you mean '{}'?)"))
+            return None
+        if kind == "members":
+            spec = parse_members_hull(self, raw, p)
+            depth = self.valid.get("environment.depth_m")
+            if spec is not None and depth is not None and not spec.draft_m < depth:
+                self.problem(f"hull.members: the deepest station at z = {-spec.draft_m:g} m must be above the seabed "
+                             f"z = -environment.depth_m = {-depth:g} m")
+                return None
+            return spec
         t = self.table(data, "hull", p, _HULL_KEYS)
         pos = dict(unit="m", low=0.0, low_inclusive=False)
         diameter = self.real(t, "diameter_m", p, **pos)
@@ -876,6 +929,9 @@ class _Parser:
                 self.problem(f"{key}: line {line.number} has no static shape between its anchor and its fairlead at "
                              f"rest ({error})")
                 return
+        if hull.kind == "members":
+            self._members_float(hull, env, layout, sum(pulls))
+            return
         area = math.pi * hull.diameter_m**2 / 4.0
         buoyancy = env.rho_kg_m3 * env.g_m_s2 * area * hull.draft_m
         weight = hull.mass_kg * env.g_m_s2
@@ -886,6 +942,42 @@ class _Parser:
                          f"{buoyancy:.4g} N against weight {weight:.4g} N and the lines' vertical pull "
                          f"{sum(pulls):.4g} N at rest: it {where} about {abs(dz):.3g} m "
                          f"(more than {HEAVE_LIMIT:.0%} of hull.draft_m = {hull.draft_m:g} m)")
+
+    def _members_float(self, hull: MembersHullSpec, env: Environment, layout: Layout, pull_N: float) -> None:
+        """A members hull at rest: it has a waterplane, floats near its draft with the lines' pull
+        (``pull_N`` down), and is stable in roll and pitch on its hydrostatics (GM > 0)."""
+        given = hull.mass_source.startswith("given")
+        mass_key = "hull.mass_kg" if given else "hull.members (their mass)"
+        if hull.mass_source.endswith("point masses"):
+            mass_key += " with hull.point_masses"
+        try:
+            body = hull.members_hull([line.fairlead_m for line in layout.lines])
+            buoyancy, area, restoring = rest_hydrostatics(body, env.rho_kg_m3, env.g_m_s2)
+        except (InputError, ValueError) as error:
+            self.problem(f"hull.members: the hull at rest is outside the model's range ({error})")
+            return
+        if not area > 0.0:
+            self.problem("hull.members: no member crosses the still-water surface at rest: the hull has no waterplane "
+                         "and cannot float (a member with strips must run from below z = 0 to above it)")
+            return
+        weight = hull.mass_kg * env.g_m_s2
+        rho_g = env.rho_kg_m3 * env.g_m_s2
+        dz = (buoyancy - weight - pull_N) / (rho_g * area)
+        draft = hull.draft_m
+        if abs(dz) > HEAVE_LIMIT * draft:
+            where = "sinks" if dz < 0 else "rises"
+            self.problem(f"{mass_key} = {hull.mass_kg:.6g} kg: the hull does not float near its draft: buoyancy "
+                         f"{buoyancy:.4g} N (displacement {buoyancy / rho_g:.6g} m3) against weight {weight:.4g} N and "
+                         f"the lines' vertical pull {pull_N:.4g} N at rest: it {where} about {abs(dz):.3g} m (more "
+                         f"than {HEAVE_LIMIT:.0%} of its draft {draft:g} m; waterplane {area:.4g} m2)")
+        unstable = [(dof, k) for dof, k in zip(("roll", "pitch"), restoring) if not k > 0.0]
+        if unstable:
+            where = "hull.cg_m" if given else mass_key
+            self.problem(f"{where}: the hull is unstable in {' and '.join(d for d, _ in unstable)} at rest on its "
+                         f"hydrostatics (restoring {', '.join(f'{k:.4g}' for _, k in unstable)} N m/rad, GM "
+                         f"{', '.join(f'{k / buoyancy:.3g}' for _, k in unstable)} m): the CG at z = "
+                         f"{hull.mass.cg_m[2]:.6g} m is above the metacentre")
+
 
     def _azimuths(self, t: dict) -> list[float] | None:
         """The lines' azimuths (deg): ``layout.azimuths_deg``, or the line groups'."""
@@ -1033,10 +1125,31 @@ class _Parser:
             sea = self.sea(sea_t, f"{path}.sea", base_sea) if sea_t is not None else base_sea
             current = self.current(cur_t, f"{path}.current", base_current) if cur_t is not None else base_current
             lines = self._case_lines(ct, path, layout, analysis)
-            if env is None or sea is None or current is None or description is None or lines is None:
+            wind_t = self.table(ct, "wind", f"{path}.wind", _WIND_KEYS, required=False)
+            wind = self.wind(wind_t, f"{path}.wind") if wind_t is not None else None
+            if (env is None or sea is None or current is None or description is None or lines is None
+                    or (wind_t is not None and wind is None)):
                 continue
-            out.append(Case(name, description, sea, current, *lines))
+            out.append(Case(name, description, sea, current, *lines, wind=wind))
         return tuple(out)
+
+    def wind(self, t: dict, path: str) -> Wind | None:
+        """A case's ``wind`` table (kept for the metocean issue; see :class:`Wind`), or None (reported)."""
+        speed = self.real(t, "speed_m_s", path, "m/s", low=0.0)
+        heading = self.real(t, "heading_deg", path, "deg", required=False) if "heading_deg" in t else 0.0
+        misalign = (self.real(t, "yaw_misalign_deg", path, "deg", low=-180.0, high=180.0, required=False)
+                    if "yaw_misalign_deg" in t else 0.0)
+        status = self.string(t, "turbine_status", path, required=False) if "turbine_status" in t else ""
+        turbulence = t.get("turbulence", 0.0)
+        if isinstance(turbulence, bool) or not isinstance(turbulence, (int, float, str)):
+            self.problem(f"{path}.turbulence = {_shown(turbulence)}: must be a number (intensity, e.g. 0.1) "
+                         "or a string (an IEC class, e.g. \"2B_NTM\")")
+            turbulence = None
+        elif not isinstance(turbulence, str):
+            turbulence = self.check_real(f"{path}.turbulence", turbulence, "", low=0.0)
+        if None in (speed, heading, misalign, status, turbulence):
+            return None
+        return Wind(speed, math.radians(heading), turbulence, status, math.radians(misalign))
 
     def _case_lines(self, ct: dict, path: str, layout: Layout | None, analysis: Analysis | None):
         """(removed_lines, broken_line, break_time_s) of a case, or None (reported)."""
