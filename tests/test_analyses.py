@@ -46,7 +46,7 @@ def test_without_current_the_spar_sits_about_1_7_m_deeper_than_design_draft():
 
 def test_the_current_pushes_the_spar_about_58_m_downstream():
     eq = solve_equilibrium(SYSTEM, "waves_current")
-    assert eq.surge_m == pytest.approx(58.0, abs=3.0)          # docs/hull-morison.md: hull drag against the lines
+    assert eq.surge_m == pytest.approx(58.0, abs=3.0)          # docs/hull-members.md: hull drag against the lines
     assert abs(eq.pitch_rad) < 0.01
     f1 = eq.fairlead_forces_N[0]
     assert f1[0] < 0 and f1[2] < 0                              # line 1 pulls upstream (-x) and down

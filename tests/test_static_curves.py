@@ -68,7 +68,7 @@ def test_restoring_against_moorpy(static_dir):
 
 
 def test_restoring_meets_the_hull_current_drag_near_58_m(static_dir):
-    # docs/hull-morison.md: 1/2 rho Cd D draft U^2 = 4.17e6 N meets the restoring curve at ~58 m
+    # docs/hull-members.md: 1/2 rho Cd D draft U^2 = 4.17e6 N meets the restoring curve at ~58 m
     _, data = read(static_dir / "restoring.csv")
     drag_kN = 0.5 * ref.WATER_DENSITY_KG_M3 * 0.6 * ref.HULL_DIAMETER_M * ref.HULL_DRAFT_M * 1.3**2 / 1e3
     offset = np.interp(drag_kN, data[:, 1], data[:, 0])
