@@ -378,6 +378,10 @@ def parser() -> argparse.ArgumentParser:
                          "file's header; default 0: none)")
     im.set_defaults(run=_import_moordyn)
 
+    from moorcosim.orchestrator.formats.system_raft import add_import_raft_parser
+
+    add_import_raft_parser(sub)
+
     ex = sub.add_parser("export-moordyn", help="a MoorDyn v2 input file of a system's mooring")
     ex.add_argument("system", help="system file (TOML)")
     ex.add_argument("--out", required=True, help="MoorDyn input file to write")
@@ -392,7 +396,7 @@ def parser() -> argparse.ArgumentParser:
 
 #: commands whose --out is a folder, and those whose --out is a file
 FOLDER_OUT = ("build-fmus", "sea", "static", "line", "run", "export", "paper", "design", "periods")
-FILE_OUT = ("check", "import-moordyn", "export-moordyn")
+FILE_OUT = ("check", "import-moordyn", "import-raft", "export-moordyn")
 
 
 def usable_output(path, folder: bool) -> None:
