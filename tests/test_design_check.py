@@ -13,6 +13,7 @@ from moorcosim.orchestrator.design.check import (
     CONDITIONS,
     DEFAULT_CODE,
     DESIGN_COLUMNS,
+    NO_VALUE,
     SAFETY_FACTORS,
     LineCheck,
     factor_row,
@@ -191,3 +192,20 @@ def test_row_errors(tmp_path):
         factor_row("anchor load", {"load_case": "LC"}, "q", 1e6, "b", 5e6, "capacity", 1.5)
     with pytest.raises(InputError, match=r"^rows\[0\]"):
         write_design_csv(tmp_path / "x.csv", [{"line": "1"}])
+
+
+@pytest.mark.parametrize("verdicts, completed, not_a_verdict, code", [
+    (["pass", "pass"], True, False, 0),
+    (["pass", "fail"], True, True, 1),          # a failing check fails the quick set too
+    (["pass", NO_VALUE], True, False, 1),       # missing evidence in a design verdict is not a pass
+    (["pass", NO_VALUE], True, True, 0),        # ... in a set that says it is not one: it says so
+    (["pass", "pass"], False, False, 1),        # a run failed
+])
+def test_the_exit_code_is_never_more_confident_than_the_evidence(verdicts, completed, not_a_verdict, code):
+    from types import SimpleNamespace
+
+    from moorcosim.orchestrator.design.command import exit_code
+
+    summary = SimpleNamespace(checks=[{"verdict": v} for v in verdicts], completed=completed,
+                              not_a_design_verdict=not_a_verdict)
+    assert exit_code(summary) == code

@@ -6,8 +6,15 @@ from fmu_checks import bad_parameters_are_discarded
 
 from moorcosim.fmus.hull import WaterKinematics, free_floating_draft_m
 from moorcosim.fmus.hull.hull_model import tangent_rates
-from moorcosim.fmus.hull.interface import (DEFAULT_STRIPS, MOTIONS, RATE_NAMES, WATER_FAMILIES, build_hull,
-                                           default_parameters, reference_hull)
+from moorcosim.fmus.hull.interface import (
+    DEFAULT_STRIPS,
+    MOTIONS,
+    RATE_NAMES,
+    WATER_FAMILIES,
+    build_hull,
+    default_parameters,
+    reference_hull,
+)
 from moorcosim.orchestrator.cosim.hosts import FmpyHost, FmuStepError
 
 N = DEFAULT_STRIPS + 2      # water points of the default build: the spar's keel and top stations, its strips

@@ -22,8 +22,7 @@ import pytest
 
 from moorcosim.orchestrator.analyses.periods import natural_periods
 from moorcosim.orchestrator.system.examples import system_path
-from moorcosim.orchestrator.system.file import load_system, loads_system
-from moorcosim.orchestrator.system.file import SystemFileError
+from moorcosim.orchestrator.system.file import SystemFileError, load_system, loads_system
 from moorcosim.orchestrator.system.hulls import rest_hydrostatics
 
 OC3 = load_system(system_path("oc3_hywind"))
