@@ -125,3 +125,11 @@ def test_the_oc3_yaw_spring_is_in_the_yaw_period(eigen):
     without = natural_periods(loads_system(text, "oc3.toml")).eigen_s[5]
     assert without > 3.0 * eigen["oc3"][5]
     assert math.isfinite(without) and np.isfinite(eigen["oc3"]).all()
+
+
+def test_a_fairlead_far_from_every_member_is_named():
+    # a typo: 52 m instead of 5.2 m from the axis
+    problems = _problems(_oc3_text(**{"fairlead_radius_m = 5.2 ": "fairlead_radius_m = 52.0 "}))
+    assert len(problems) == 3 and problems[0].startswith(
+        "layout.fairlead_radius_m, layout.fairlead_z_m: line 1's fairlead (52.0, 0.0, -70.0) m is 47.3 m from the "
+        "nearest member's surface ('spar', 9.4 m across there)")

@@ -77,7 +77,7 @@ from moorcosim.fmus.mooring_line.composition import LineComposition
 from moorcosim.fmus.mooring_line.interface import MODES
 from moorcosim.fmus.mooring_line.line_type import LineType
 from moorcosim.orchestrator.system import lines as system_lines
-from moorcosim.orchestrator.system.hulls import MembersHullSpec, parse_members_hull, rest_hydrostatics
+from moorcosim.orchestrator.system.hulls import MembersHullSpec, fairlead_gap_m, parse_members_hull, rest_hydrostatics
 
 __all__ = [
     "SystemFileError", "SeaState", "Current", "Wind", "Environment", "Hull", "MembersHullSpec", "Seabed", "Line", "Layout",
@@ -930,6 +930,14 @@ class _Parser:
                              f"rest ({error})")
                 return
         if hull.kind == "members":
+            for line in layout.lines:
+                gap, diameter, name = fairlead_gap_m(hull.members, line.fairlead_m)
+                if gap > diameter:
+                    key = (f"layout.lines[{line.number}].fairlead_m" if listed else
+                           "layout.fairlead_radius_m, layout.fairlead_z_m")
+                    self.problem(f"{key}: line {line.number}'s fairlead {tuple(round(v, 6) for v in line.fairlead_m)} "
+                                 f"m is {gap:.4g} m from the nearest member's surface ('{name}', {diameter:g} m "
+                                 "across there): a fairlead must lie on a member or within one diameter of it")
             self._members_float(hull, env, layout, sum(pulls))
             return
         area = math.pi * hull.diameter_m**2 / 4.0

@@ -48,8 +48,8 @@ from moorcosim.fmus.common.validation import InputError
 from moorcosim.fmus.hull.mass_properties import MassProperties, member_mass_properties, total
 from moorcosim.fmus.hull.members import Member, MembersHull
 
-__all__ = ["MembersHullSpec", "MEMBERS_HULL_KEYS", "MEMBER_KEYS", "POINT_MASS_KEYS", "parse_members_hull",
-           "rest_hydrostatics"]
+__all__ = ["MembersHullSpec", "MEMBERS_HULL_KEYS", "MEMBER_KEYS", "POINT_MASS_KEYS", "fairlead_gap_m",
+           "parse_members_hull", "rest_hydrostatics"]
 
 MEMBERS_HULL_KEYS = ("kind", "mass_kg", "cg_m", "inertia_kg_m2", "added_stiffness", "added_damping", "members",
                      "point_masses")
@@ -114,6 +114,22 @@ def rest_hydrostatics(hull: MembersHull, rho_kg_m3: float, g_m_s2: float) -> tup
     roll = -(moment((h, 0, 0))[0] - moment((-h, 0, 0))[0]) / (2 * h)
     pitch = -(moment((0, h, 0))[1] - moment((0, -h, 0))[1]) / (2 * h)
     return buoyancy, hull.waterplane()[0], np.array([roll, pitch])
+
+
+def fairlead_gap_m(members, point_m) -> tuple[float, float, str]:
+    """(gap, local diameter, member name), m: the distance from ``point_m`` (3,) at rest to the nearest
+    member's surface (0 inside a member) and that member's diameter there. A fairlead lies on a
+    member or close to it: OC3's crowfoot apex is 0.5 m off its 9.4 m column."""
+    point = np.asarray(point_m, dtype=float)
+    best = (math.inf, 0.0, "")
+    for member in members:
+        s = float(np.clip((point - member.end_a_m) @ member.axis, 0.0, member.length_m))
+        radial = float(np.linalg.norm(point - member.end_a_m - s * member.axis))
+        diameter = float(member.diameter_at(s))
+        gap = max(0.0, radial - diameter / 2.0)
+        if gap < best[0]:
+            best = (gap, diameter, member.name)
+    return best
 
 
 def _numbers(parser, path: str, value, unit: str = "", low=None, length: int | None = None):
