@@ -331,3 +331,26 @@ def test_an_unreadable_design_is_one_message(tmp_path):
         import_raft(path, tmp_path / "x.toml")
     with pytest.raises(RaftImportError, match="missing.yaml: cannot be read"):
         import_raft(tmp_path / "missing.yaml", tmp_path / "x.toml")
+
+
+@pytest.mark.slow
+def test_volturnus_s_imported_runs_a_coupled_hour(tmp_path):
+    """RAFT's VolturnUS-S (its rectangular pontoons as circular members of equal section areas) as a
+    user runs it: import-raft, then a coupled hour in a new process (about 1.5 min)."""
+    import csv
+    import subprocess
+
+    system = tmp_path / "volturnus.toml"
+    command = [sys.executable, "-m", "moorcosim.orchestrator.cli"]
+    subprocess.run(command + ["import-raft", str(DATA / "VolturnUS-S.yaml"), "--out", str(system),
+                              "--rectangular-as-circular"], check=True, capture_output=True)
+    subprocess.run(command + ["run", str(system), "--analysis", "coupled", "--duration", "3600", "--workers", "1",
+                              "--out", str(tmp_path / "run")], check=True, capture_output=True)
+    with open(tmp_path / "run" / "runs.csv", newline="") as f:
+        runs = list(csv.DictReader(f))
+    assert runs and all(r["completed"] == "True" and float(r["record_end_s"]) >= 3600.0 for r in runs)
+    with open(tmp_path / "run" / "statistics.csv", newline="") as f:
+        rows = list(csv.DictReader(f))
+    tension = [r for r in rows if r["quantity"] == "line1_tension"]
+    # a 15 MW semi's line at rest carries about 2.4 MN (the static import above); the sea moves it
+    assert tension and all(2000.0 < float(r["mean"]) < 3000.0 and float(r["std_wf"]) > 10.0 for r in tension)
