@@ -47,7 +47,9 @@ def _same_run(other, jacobi):
     for name in ("surge_m", "heave_m", "fairlead_m"):
         np.testing.assert_allclose(getattr(other, name), getattr(jacobi, name), rtol=0, atol=1e-9, err_msg=name)
     np.testing.assert_allclose(other.pitch_rad, jacobi.pitch_rad, rtol=0, atol=1e-12)
-    np.testing.assert_allclose(other.fairlead_tension_N, jacobi.fairlead_tension_N, rtol=1e-9)
+    # OC4's short stiff lines (EA / L = 9.0e5 N/m): the 1e-9 m of round-off the positions allow is ~1e-3 N,
+    # 1e-9 of the 1.1 MN tension (the spar's longer lines keep rtol 1e-9 in tests/test_ecos_engine.py)
+    np.testing.assert_allclose(other.fairlead_tension_N, jacobi.fairlead_tension_N, rtol=1e-8)
     assert np.ptp(other.surge_m) > 0.05 and np.ptp(other.heave_m) > 0.05   # the waves act on the semi
 
 
