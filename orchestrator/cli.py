@@ -190,6 +190,15 @@ def _check(args) -> int:
             log.unlink(missing_ok=True)
         rows, notes = check_system(system, args.case, args.offset, dynamics=not args.statics_only, peer_log=log,
                                    **motion)
+        if args.raft:
+            from moorcosim.orchestrator.cosim.build import build_and_compile
+            from moorcosim.orchestrator.peers.raft_hull import hull_rows
+
+            build_and_compile(Path(tmp) / "fmus", system)
+            case = system.case(args.case if args.case is not None else system.case_names[0])
+            more, more_notes = hull_rows(system, case, args.raft, Path(tmp) / "fmus", args.raft_duration,
+                                         args.raft_python)
+            rows, notes = rows + more, notes + more_notes
     print(f"moorcosim check: {system.title or args.system}")
     print(format_table(rows))
     for note in notes:
@@ -362,6 +371,13 @@ def parser() -> argparse.ArgumentParser:
     c.add_argument("--duration", type=float, help="prescribed-motion run, s (default 150)")
     c.add_argument("--amplitude", type=float, help="surge amplitude of the prescribed motion, m (default 5)")
     c.add_argument("--period", type=float, help="period of the prescribed motion, s (default 12)")
+    c.add_argument("--raft", metavar="DESIGN.yaml",
+                   help="add the hull's rows against RAFT on this design (the one the system was imported from): "
+                        "mass, displacement and the wave-frequency response (docs/system-file.md)")
+    c.add_argument("--raft-duration", type=float, default=3600.0,
+                   help="with --raft: our coupled run's record after the ramp, s (default 3600)")
+    c.add_argument("--raft-python", help="with --raft: the Python that has RAFT (pip install openraft; default: "
+                                         "this one)")
     c.add_argument("--out", help="also write the table to this CSV file, and MoorDyn's own output beside it "
                                  "(<name>_moordyn.log)")
     c.set_defaults(run=_check)

@@ -34,7 +34,8 @@ the largest peer standard deviation of that check, whichever is larger. A line a
 (a transverse line under surge) has a tension std a thousand times smaller than the lines along
 it, from second-order geometry; a relative tolerance on it would judge noise.
 
-A check row: ``check`` (statics / dynamics), ``line``, ``quantity``, ``ours``, ``peer``,
+A check row: ``check`` (statics / dynamics; hull with RAFT, :mod:`.raft_hull`), ``line``,
+``quantity``, ``ours``, ``peer`` (in N unless the quantity names its unit),
 ``deviation_percent`` = 100 (ours - peer) / peer, ``tolerance_percent`` (the allowed deviation in
 % of the peer, the floor included), ``peer_change_percent`` (the peer's own change between its two
 resolutions, % of the refined value; empty for MoorPy's analytic catenary), ``verdict`` (pass,
@@ -462,7 +463,7 @@ def dynamic_rows(system: System, case: Case, amplitude_m: float = 5.0, period_s:
 
 
 # ------------------------------------------------------------------------------ output
-HEADER = ("check", "line", "quantity", "ours_N", "peer_N", "deviation_percent", "tolerance_percent",
+HEADER = ("check", "line", "quantity", "ours", "peer", "deviation_percent", "tolerance_percent",
           "peer_change_percent", "verdict")
 
 
