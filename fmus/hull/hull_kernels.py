@@ -15,8 +15,9 @@ Packed constants. numba's dispatch costs about 0.4 us per argument of a call fro
 body's constants travel as one vector ``body`` (``HullModel._body``): ``B_MASS`` (kg),
 ``B_INERTIA`` (9,) the inertia tensor about the CG in the body frame, row-major (kg m2),
 ``B_SEABED`` seabed z (m), ``B_WEIGHT`` (3,) -m g ez (N), ``B_CG_REST`` (3,) the CG at rest (m),
-``B_STIFFNESS`` and ``B_DAMPING`` (36,) each, the additional matrices K and B row-major, then the
-body-fixed fairleads b_j (k, 3) row-major (m) from ``B_FAIRLEADS``; k follows from the shapes of
+``B_STIFFNESS`` and ``B_DAMPING`` (36,) each, the additional matrices K and B row-major,
+``B_STEADY_FORCE`` (3,) a steady force, earth frame (N), ``B_STEADY_ARM`` (3,) its body-fixed
+point from the CG (m), then the body-fixed fairleads b_j (k, 3) row-major (m) from ``B_FAIRLEADS``; k follows from the shapes of
 the inputs. The members' constants are the arrays ``hydro, mf, mi, st`` of :mod:`.member_kernels`.
 """
 from __future__ import annotations
@@ -46,7 +47,8 @@ __all__ = ["OK", "TILTED", "DRY", "ON_SEABED", "FACE_CUT", "BAD_INPUT", "NON_FIN
            "lay_points", "member_surfaces"]
 
 BAD_INPUT, NON_FINITE = 4, 5
-B_MASS, B_INERTIA, B_SEABED, B_WEIGHT, B_CG_REST, B_STIFFNESS, B_DAMPING, B_FAIRLEADS = 0, 1, 10, 11, 14, 17, 53, 89
+B_MASS, B_INERTIA, B_SEABED, B_WEIGHT, B_CG_REST, B_STIFFNESS, B_DAMPING = 0, 1, 10, 11, 14, 17, 53
+B_STEADY_FORCE, B_STEADY_ARM, B_FAIRLEADS = 89, 92, 95
 
 
 @njit(cache=True)
@@ -221,7 +223,8 @@ def member_surfaces(mi, elevation, elevation_rate, lead_s):
 
 @njit(cache=True)
 def held_forces(body, forces):
-    """(sum_j F_j + weight (3,) N, C = sum_j b_j F_j^T (3, 3) N m) of the fairlead forces (k, 3)."""
+    """(sum_j F_j + weight + steady force (3,) N, C = sum_j b_j F_j^T + b_s F_s^T (3, 3) N m) of the
+    fairlead forces (k, 3) and the body's steady force F_s at its arm b_s."""
     k = forces.shape[0]
     fairleads = body[B_FAIRLEADS:B_FAIRLEADS + 3 * k].reshape((k, 3))
     held_force, held_c = np.empty(3), np.zeros((3, 3))
@@ -231,7 +234,10 @@ def held_forces(body, forces):
             total += forces[j, c]
             for r in range(3):
                 held_c[r, c] += fairleads[j, r] * forces[j, c]
-        held_force[c] = total + body[B_WEIGHT + c]
+        steady = body[B_STEADY_FORCE + c]
+        for r in range(3):
+            held_c[r, c] += body[B_STEADY_ARM + r] * steady
+        held_force[c] = total + body[B_WEIGHT + c] + steady
     return held_force, held_c
 
 

@@ -167,6 +167,7 @@ class HullModel:
         #: the body's constants of the per-step kernels in one vector (layout: :mod:`.hull_kernels`, ``B_*``)
         self._body = np.concatenate([[self._mass], hull.inertia_kg_m2.ravel(), [-self.depth_m], self._weight,
                                      self._cg_rest, hull.added_stiffness.ravel(), hull.added_damping.ravel(),
+                                     hull.steady_force_N, hull.steady_point_m - hull.cg_m,
                                      self._fairleads_body.ravel()])
         self._members = (self.hydro.hydro, self.hydro.mf, self.hydro.mi, self.hydro.st)
         n, k = self.n_points, self.n_fairleads

@@ -11,7 +11,8 @@ water it rises to its free-floating draft and oscillates in heave about it.
 Parameters. The body: ``mass``, the CG at rest ``cg_{x,y,z}``, the inertia tensor about the CG
 (earth-parallel axes at rest) ``inertia_{xx,yy,zz,xy,xz,yz}``, and the additional linear stiffness
 and damping ``added_stiffness[i,j]``, ``added_damping[i,j]`` (i, j = 1..6: surge, sway, heave, roll,
-pitch, yaw; F_i = -K_ij q_j - B_ij dq_j/dt). Member m = 1..M: its ends at rest ``member{m}_a_{x,y,z}``
+pitch, yaw; F_i = -K_ij q_j - B_ij dq_j/dt), and a steady force ``steady_force_{x,y,z}`` (earth
+frame, e.g. a rotor's mean thrust) at the body point ``steady_point_{x,y,z}`` (given at rest). Member m = 1..M: its ends at rest ``member{m}_a_{x,y,z}``
 and ``member{m}_b_{x,y,z}``, and per station k = 1..K_m ``member{m}_station[k]`` (distance from A),
 ``member{m}_diameter[k]``, ``member{m}_ca[k]``, ``member{m}_cd[k]``, ``member{m}_ca_end[k]``,
 ``member{m}_cd_end[k]``. Then the water (``rho``, ``g``, ``depth``), the stepping (``hull_dt``,
@@ -201,6 +202,8 @@ def hull_parameters(hull: MembersHull) -> dict:
     p = {"mass": hull.mass_kg}
     for axis, value in zip("xyz", hull.cg_m):
         p[f"cg_{axis}"] = float(value)
+    for axis, force, point in zip("xyz", hull.steady_force_N, hull.steady_point_m):
+        p[f"steady_force_{axis}"], p[f"steady_point_{axis}"] = float(force), float(point)
     for name, (i, j) in zip(INERTIA_NAMES, _INERTIA_INDEX):
         p[name] = float(hull.inertia_kg_m2[i, j])
     for stem, matrix in (("added_stiffness", hull.added_stiffness), ("added_damping", hull.added_damping)):
@@ -235,6 +238,10 @@ def hull_table(hull: MembersHull | None = None) -> VariableTable:
                    "topsides), > 0", values["mass"])]
     params += [real(f"cg_{axis}", "parameter", "m", f"{axis} of the CG in the rest position, earth frame",
                     values[f"cg_{axis}"]) for axis in "xyz"]
+    params += [real(f"steady_force_{axis}", "parameter", "N", f"steady force on the hull (e.g. a rotor's mean "
+                    f"thrust), {axis}, earth frame", values[f"steady_force_{axis}"]) for axis in "xyz"]
+    params += [real(f"steady_point_{axis}", "parameter", "m", f"the body point the steady force acts at, in the rest "
+                    f"position, {axis}, earth frame", values[f"steady_point_{axis}"]) for axis in "xyz"]
     params += [real(name, "parameter", "kg.m2", f"inertia tensor about the CG, earth-parallel axes at rest, "
                     f"{name[-2:]} (off-diagonal: -integral of {name[-2]} {name[-1]} dm); positive definite",
                     values[name]) for name in INERTIA_NAMES]
@@ -351,6 +358,8 @@ def fmu_name(field: str, index: tuple | None) -> str:
         return f"fairlead{index[0] + 1}_{'xyz'[index[1]]}0"
     if stem == "cg_m" and index is not None:
         return f"cg_{'xyz'[index[0]]}"
+    if stem in ("steady_force_N", "steady_point_m") and index is not None:
+        return f"{stem.rsplit('_', 1)[0]}_{'xyz'[index[0]]}"
     if stem == "inertia_kg_m2":
         return ", ".join(INERTIA_NAMES)
     if stem in ("added_stiffness", "added_damping") and index is not None:
@@ -408,13 +417,15 @@ def hull_from_parameters(parameters: dict, layout: MembersHull) -> MembersHull:
                 for stem in ("added_stiffness", "added_damping")}
     fairleads = [[p[f"fairlead{j}_{a}0"] for a in "xyz"] for j in range(1, layout.n_fairleads + 1)]
     try:
-        hull = MembersHull(tuple(members), p["mass"], [p[f"cg_{a}"] for a in "xyz"], inertia, fairleads, **matrices)
+        hull = MembersHull(tuple(members), p["mass"], [p[f"cg_{a}"] for a in "xyz"], inertia, fairleads, **matrices,
+                           steady_force_N=[p.get(f"steady_force_{a}", 0.0) for a in "xyz"],
+                           steady_point_m=[p.get(f"steady_point_{a}", p[f"cg_{a}"]) for a in "xyz"])
     except InputError as error:
         raise fmu_error(error) from None
     return MembersHull(tuple(Member(t.name, m.end_a_m, m.end_b_m, m.stations_m, m.diameters_m, m.ca, m.cd, m.ca_end,
                                     m.cd_end, m.n_strips) for t, m in zip(layout.members, hull.members)),
                        hull.mass_kg, hull.cg_m, hull.inertia_kg_m2, hull.fairleads_m, hull.added_stiffness,
-                       hull.added_damping)
+                       hull.added_damping, hull.steady_force_N, hull.steady_point_m)
 
 
 def build_hull(parameters: dict, layout: MembersHull | None = None):

@@ -62,11 +62,11 @@ def as_station_array(name: str, value, n: int, unit: str = "1", low: float | Non
     return array
 
 
-def _point(name: str, value) -> np.ndarray:
+def _point(name: str, value, unit: str = "m") -> np.ndarray:
     array = np.array(value, dtype=float)
     if array.shape != (3,):
-        raise InputError(name, list(array.shape), "must be 3 numbers (x, y, z)", "m")
-    check_finite(name, array, "m")
+        raise InputError(name, list(array.shape), "must be 3 numbers (x, y, z)", unit)
+    check_finite(name, array, unit)
     array.setflags(write=False)
     return array
 
@@ -213,6 +213,8 @@ class MembersHull:
     fairleads_m : (k, 3) fairlead positions at rest, m (k >= 1).
     added_stiffness : (6, 6) K of F = -K q - B dq/dt (N/m, N/rad, N m/m, N m/rad blocks); default 0.
     added_damping : (6, 6) B (N s/m, N s/rad, N m s/m, N m s/rad blocks); default 0.
+    steady_force_N : (3,) a steady force, earth frame (e.g. a rotor's mean thrust), N; default 0.
+    steady_point_m : (3,) the body point it acts at, given at rest, m; default the CG.
     """
 
     members: tuple
@@ -222,6 +224,8 @@ class MembersHull:
     fairleads_m: np.ndarray
     added_stiffness: np.ndarray = None
     added_damping: np.ndarray = None
+    steady_force_N: np.ndarray = None
+    steady_point_m: np.ndarray = None
     layout: MemberLayout = field(init=False)
 
     def __post_init__(self):
@@ -255,6 +259,10 @@ class MembersHull:
         object.__setattr__(self, "fairleads_m", fairleads)
         object.__setattr__(self, "added_stiffness", _matrix("added_stiffness", self.added_stiffness, (6, 6), ""))
         object.__setattr__(self, "added_damping", _matrix("added_damping", self.added_damping, (6, 6), ""))
+        object.__setattr__(self, "steady_force_N", np.zeros(3) if self.steady_force_N is None else
+                           _point("steady_force_N", self.steady_force_N, "N"))
+        object.__setattr__(self, "steady_point_m", cg.copy() if self.steady_point_m is None else
+                           _point("steady_point_m", self.steady_point_m))
         object.__setattr__(self, "layout", MemberLayout(tuple(first), tuple(m.n_stations for m in members),
                                                         tuple(m.n_strips for m in members)))
 
@@ -301,7 +309,8 @@ class MembersHull:
                          "cd_end": m.cd_end.tolist(), "n_strips": m.n_strips} for m in self.members],
             "mass_kg": self.mass_kg, "cg_m": self.cg_m.tolist(), "inertia_kg_m2": self.inertia_kg_m2.tolist(),
             "fairleads_m": self.fairleads_m.tolist(), "added_stiffness": self.added_stiffness.tolist(),
-            "added_damping": self.added_damping.tolist(),
+            "added_damping": self.added_damping.tolist(), "steady_force_N": self.steady_force_N.tolist(),
+            "steady_point_m": self.steady_point_m.tolist(),
         }
 
     @classmethod
@@ -314,4 +323,5 @@ class MembersHull:
             raise InputError("hull", type(data).__name__, f"must hold members, mass_kg, cg_m, inertia_kg_m2 and "
                              f"fairleads_m ({error})") from None
         return cls(members, **rest, added_stiffness=data.get("added_stiffness"),
-                   added_damping=data.get("added_damping"))
+                   added_damping=data.get("added_damping"), steady_force_N=data.get("steady_force_N"),
+                   steady_point_m=data.get("steady_point_m"))

@@ -37,6 +37,7 @@ import numpy as np
 from scipy.optimize import root
 
 from moorcosim.fmus.hull.hull_model import WaterKinematics
+from moorcosim.fmus.hull.rigid_body import rotation_matrix
 from moorcosim.fmus.hull.interface import RATE_NAMES, build_hull, hull_parameters
 from moorcosim.fmus.mooring_line.interface import build_line
 from moorcosim.fmus.mooring_line.rod_line import RodLine, Seabed
@@ -94,16 +95,20 @@ def hull_fmu_parameters(system: System, case: str | Case, initial_state=None) ->
     ``initial_state``: an :class:`Equilibrium`, or the six offsets (surge, sway, heave m, roll,
     pitch, yaw rad) from the rest position, or None (rest at the design draft); the start rates
     are 0. ``hull_dt`` = analysis.macro_step_s (the spec's hull step is the coupling step); the
-    fairleads at rest are the layout's. The hull does not depend on the case (the current reaches it
-    through the water inputs): ``case`` is checked to exist.
+    fairleads at rest are the layout's. Of the case, the hull takes its steady load (the current
+    reaches it through the water inputs).
     """
-    system.case(case)
+    c = system.case(case)
     env = system.environment
     offsets = np.zeros(6) if initial_state is None else np.asarray(
         initial_state.offsets if isinstance(initial_state, Equilibrium) else initial_state, dtype=float)
     if offsets.shape != (6,):
         raise ValueError(f"initial_state must give 6 offsets ({', '.join(DOFS)}), not shape {offsets.shape}")
     parameters = hull_parameters(system.members_hull())
+    point = c.steady_point_m if c.steady_point_m is not None else system.hull.mass.cg_m if \
+        system.hull.kind == "members" else (0.0, 0.0, system.hull.cg_z_m)
+    for axis, force, at in zip("xyz", c.steady_force_N, point):
+        parameters[f"steady_force_{axis}"], parameters[f"steady_point_{axis}"] = float(force), float(at)
     parameters.update({"rho": env.rho_kg_m3, "g": env.g_m_s2, "depth": env.depth_m,
                        "hull_dt": system.analysis.macro_step_s})
     for name, value in zip(DOFS, offsets):
@@ -141,10 +146,12 @@ class _StaticFiniteElementLine:
 
 
 def symmetric_about_the_xz_plane(system: System, case: Case) -> bool:
-    """True when sway, roll and yaw stay 0 at rest by symmetry: waves and current along +-x and
-    every line in the case has its mirror image about the x-z plane (anchor and fairlead to 1 mm)."""
+    """True when sway, roll and yaw stay 0 at rest by symmetry: waves, current and the steady load
+    along +-x (the load's point in the x-z plane) and every line in the case has its mirror image
+    about the x-z plane (anchor and fairlead to 1 mm)."""
     c = system.case(case)
     along_x = all(abs(math.sin(h)) < 1e-12 for h in (c.sea.heading_rad, c.current.heading_rad))
+    along_x = along_x and c.steady_force_N[1] == 0.0 and (c.steady_point_m is None or c.steady_point_m[1] == 0.0)
     lines = c.active_lines(system)
 
     def mirrored(a, b):
@@ -192,8 +199,10 @@ class StaticLoads:
         hydro = model.loads(state, self.water)
         cg = state[:3]
         added = -model.hull.added_stiffness @ np.asarray(offsets, dtype=float)   # -K q (the hull's added matrix)
-        force = hydro.force_N + forces.sum(axis=0) - [0.0, 0.0, self.weight_N] + added[:3]
-        moment = hydro.moment_Nm + np.cross(fairleads - cg, forces).sum(axis=0) + added[3:]
+        steady = model.hull.steady_force_N
+        arm = rotation_matrix(state[6:9]) @ (model.hull.steady_point_m - model.hull.cg_m)   # earth frame
+        force = hydro.force_N + forces.sum(axis=0) - [0.0, 0.0, self.weight_N] + added[:3] + steady
+        moment = hydro.moment_Nm + np.cross(fairleads - cg, forces).sum(axis=0) + added[3:] + np.cross(arm, steady)
         return np.r_[force, moment], fairleads, forces
 
 

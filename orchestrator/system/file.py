@@ -275,7 +275,9 @@ class Case:
 
     ``removed_lines``: numbers of the lines left out (a damaged condition: the equilibrium and the
     run are without them); ``broken_line`` / ``break_time_s``: a line that breaks at its fairlead
-    at that time in the run (a transient), or None.
+    at that time in the run (a transient), or None. ``wind``: kept, not a load. ``steady_force_N``:
+    a steady force on the hull (earth frame, N; e.g. a rotor's mean thrust) at the body point
+    ``steady_point_m`` (at rest, m; None: the CG), in the equilibrium and in every run.
     """
 
     name: str
@@ -286,6 +288,8 @@ class Case:
     broken_line: int | None = None
     break_time_s: float | None = None
     wind: Wind | None = None
+    steady_force_N: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    steady_point_m: tuple[float, float, float] | None = None
 
     def active_lines(self, system: "System") -> tuple["Line", ...]:
         """The lines of ``system`` that are in this case (all but the removed ones)."""
@@ -392,7 +396,8 @@ _PATTERN_KEYS = ("line_type", "composition", "azimuths_deg", "group_azimuths_deg
                  "group_spacing_deg", "fairlead_radius_m", "fairlead_z_m", "pretension_N", "anchor_radius_m")
 _SEABED_KEYS = ("stiffness_N_m2", "damping_N_s_m2", "friction")
 _ANALYSIS_KEYS = ("macro_step_s", "line_step_s", "duration_s", "ramp_s", "output_interval_s", "elements", "seed")
-_CASE_KEYS = ("description", "sea", "current", "wind", "remove_lines", "break_line", "break_time_s")
+_CASE_KEYS = ("description", "sea", "current", "wind", "steady_load", "remove_lines", "break_line", "break_time_s")
+_STEADY_LOAD_KEYS = ("force_N", "point_m")
 _WIND_KEYS = ("speed_m_s", "heading_deg", "turbulence", "turbine_status", "yaw_misalign_deg")
 
 _MISSING = object()
@@ -1135,11 +1140,23 @@ class _Parser:
             lines = self._case_lines(ct, path, layout, analysis)
             wind_t = self.table(ct, "wind", f"{path}.wind", _WIND_KEYS, required=False)
             wind = self.wind(wind_t, f"{path}.wind") if wind_t is not None else None
+            load_t = self.table(ct, "steady_load", f"{path}.steady_load", _STEADY_LOAD_KEYS, required=False)
+            load = self.steady_load(load_t, f"{path}.steady_load") if load_t is not None else ((0.0,) * 3, None)
             if (env is None or sea is None or current is None or description is None or lines is None
-                    or (wind_t is not None and wind is None)):
+                    or (wind_t is not None and wind is None) or load is None):
                 continue
-            out.append(Case(name, description, sea, current, *lines, wind=wind))
+            out.append(Case(name, description, sea, current, *lines, wind=wind, steady_force_N=load[0],
+                            steady_point_m=load[1]))
         return tuple(out)
+
+    def steady_load(self, t: dict, path: str):
+        """A case's ``steady_load`` table: (force (3,) N, point (3,) m or None for the CG), or None (reported)."""
+        force = system_lines.vector(self, f"{path}.force_N", t["force_N"], "N") if "force_N" in t else \
+            self.problem(f"{path}.force_N: missing (the steady force, [Fx, Fy, Fz] in N, earth frame)")
+        point = system_lines.vector(self, f"{path}.point_m", t["point_m"]) if "point_m" in t else None
+        if force is None or ("point_m" in t and point is None):
+            return None
+        return tuple(force), (tuple(point) if point is not None else None)
 
     def wind(self, t: dict, path: str) -> Wind | None:
         """A case's ``wind`` table (kept for the metocean issue; see :class:`Wind`), or None (reported)."""
