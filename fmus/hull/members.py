@@ -63,12 +63,10 @@ def as_station_array(name: str, value, n: int, unit: str = "1", low: float | Non
 
 
 def _point(name: str, value, unit: str = "m") -> np.ndarray:
-    array = np.array(value, dtype=float)
-    if array.shape != (3,):
-        raise InputError(name, list(array.shape), "must be 3 numbers (x, y, z)", unit)
-    check_finite(name, array, unit)
-    array.setflags(write=False)
-    return array
+    """A read-only (3,) array of finite numbers (x, y, z), or InputError naming ``name``."""
+    if value is None:
+        raise InputError(name, None, "must be 3 numbers (x, y, z)", unit)
+    return _matrix(name, value, (3,), unit)
 
 
 @dataclass(frozen=True, eq=False)
@@ -192,6 +190,7 @@ class MemberLayout:
 
 
 def _matrix(name: str, value, shape: tuple, unit: str) -> np.ndarray:
+    """A read-only array of ``shape`` of finite numbers (None: zeros), or InputError naming ``name``."""
     array = np.zeros(shape) if value is None else np.array(value, dtype=float)
     if array.shape != shape:
         raise InputError(name, list(array.shape), f"must have shape {list(shape)}")
