@@ -32,7 +32,7 @@ __all__ = ["RaftImportError", "add_import_raft_parser", "import_raft", "import_r
 RAFT_G_M_S2, RAFT_RHO_KG_M3 = 9.81, 1025.0
 #: moorcosim's choices, not RAFT's (a frequency-domain model): value, comment
 ANALYSIS = {"macro_step_s": (0.1, "the hull's RK4 step = the coupling step"),
-            "line_step_s": (0.025, "4 line steps per coupling step"),
+            "line_step_s": (0.0125, "8 line steps per coupling step (extremes converge: docs/import-raft.md)"),
             "duration_s": (3600.0, "1 hour of statistics after the ramp"),
             "ramp_s": (200.0, "cosine taper of the wave loads"), "output_interval_s": (0.1, "every coupling step"),
             "elements": (20, "finite elements per line (shared by length among segments)"),
