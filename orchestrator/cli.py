@@ -182,6 +182,10 @@ def _check(args) -> int:
     from moorcosim.orchestrator.system.file import load_system
 
     system = load_system(system_path(args.system))
+    if args.raft:   # before any run: the design file and RAFT itself
+        from moorcosim.orchestrator.peers.raft_hull import require_raft
+
+        require_raft(args.raft, args.raft_python)
     motion = {k: v for k, v in (("duration_s", args.duration), ("amplitude_m", args.amplitude),
                                 ("period_s", args.period)) if v is not None}
     with tempfile.TemporaryDirectory(prefix="moorcosim_check_") as tmp:

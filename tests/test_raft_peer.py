@@ -67,10 +67,15 @@ def test_the_band_is_the_seas():
 
 
 def _raft_python():
+    """MOORCOSIM_RAFT_PYTHON, else this interpreter if it imports RAFT (a module named raft with a
+    Model: PyPI has other packages called raft), else None."""
     python = os.environ.get("MOORCOSIM_RAFT_PYTHON")
     if python:
         return python
-    return sys.executable if importlib.util.find_spec("raft") is not None else None
+    if importlib.util.find_spec("raft") is None:
+        return None
+    probe = subprocess.run([sys.executable, "-c", "import raft; raft.Model"], capture_output=True)
+    return sys.executable if probe.returncode == 0 else None
 
 
 @pytest.mark.slow
@@ -87,3 +92,17 @@ def test_oc3_against_raft_passes_every_hull_row(tmp_path):
     assert done.returncode == 0, done.stdout + done.stderr
     hull = [line for line in done.stdout.splitlines() if line.startswith("hull")]
     assert len(hull) == 8 and all(line.endswith("pass") for line in hull)
+
+
+def test_a_missing_raft_or_design_is_one_message_before_any_run(tmp_path):
+    from moorcosim.orchestrator.peers.raft_hull import RaftMissing, require_raft
+
+    design = DATA / "OC3spar.yaml"
+    with pytest.raises(ValueError, match=r"--raft = '.*nothing\.yaml': no such RAFT design file"):
+        require_raft(tmp_path / "nothing.yaml")
+    with pytest.raises(RaftMissing, match=r"--raft-python = '/no/such/python': cannot be run"):
+        require_raft(design, "/no/such/python")
+    if _raft_python() != sys.executable:     # this interpreter has no RAFT (or another module named raft)
+        with pytest.raises(RaftMissing, match=r"pip install openraft there \(it pulls in WISDEM\), or give "
+                                               r"--raft-python a Python that has it"):
+            require_raft(design)

@@ -38,7 +38,8 @@ import numpy as np
 from moorcosim.orchestrator.peers.check import CheckRow
 from moorcosim.orchestrator.system.file import Case, System
 
-__all__ = ["RAFT_TOLERANCE_PERCENT", "RaftMissing", "hull_rows", "our_band_stds", "raft_responses", "sea_band_rad_s"]
+__all__ = ["RAFT_TOLERANCE_PERCENT", "RaftMissing", "hull_rows", "our_band_stds", "raft_responses", "require_raft",
+           "sea_band_rad_s"]
 
 RAFT_TOLERANCE_PERCENT = 15.0
 MASS_TOLERANCE_PERCENT = 0.1
@@ -82,6 +83,23 @@ print(json.dumps({
 
 class RaftMissing(ValueError):
     """RAFT is not importable by the interpreter that should run it."""
+
+
+def require_raft(design_path, python: str | None = None) -> None:
+    """RaftMissing unless ``python`` (default this interpreter) imports RAFT (openraft's ``raft`` with
+    its ``Model``); ValueError unless ``design_path`` is a file. Before any run is made."""
+    if not Path(design_path).is_file():
+        raise ValueError(f"--raft = {str(design_path)!r}: no such RAFT design file")
+    python = python or sys.executable
+    probe = "import raft, sys; sys.exit(0 if hasattr(raft, 'Model') else 3)"
+    try:
+        code = subprocess.run([python, "-c", probe], capture_output=True).returncode
+    except OSError as error:
+        raise RaftMissing(f"--raft-python = {python!r}: cannot be run ({error})") from None
+    if code:
+        found = "has no module raft" if code != 3 else "has a module raft that is not RAFT (no raft.Model)"
+        raise RaftMissing(f"{python} {found}: pip install openraft there (it pulls in WISDEM), or give "
+                          "--raft-python a Python that has it")
 
 
 def sea_band_rad_s(case: Case) -> tuple[float, float]:
@@ -164,8 +182,7 @@ def hull_rows(system: System, case: Case, design_path, fmu_dir, duration_s: floa
         raise ValueError("--raft: the system's hull must be a hull of members (kind = \"members\", as moorcosim "
                          "import-raft writes it)")
     design_path = Path(design_path)
-    if not design_path.is_file():
-        raise ValueError(f"--raft = {str(design_path)!r}: no such RAFT design file")
+    require_raft(design_path, python)
     band = sea_band_rad_s(case)
     coarse = raft_responses(design_path, case, RAFT_MIN_FREQ_HZ, python)
     fine = raft_responses(design_path, case, RAFT_MIN_FREQ_HZ / 2, python)
