@@ -112,20 +112,14 @@ def sea_band_rad_s(case: Case) -> tuple[float, float]:
 def raft_responses(design_path, case: Case, min_freq_hz: float = RAFT_MIN_FREQ_HZ, python: str | None = None) -> dict:
     """RAFT's run of ``design_path`` in ``case``'s sea (module docstring), from ``python`` (default
     this interpreter): the dict of :data:`_RAFT_SCRIPT` (frequencies ``w`` in rad/s, complex
-    amplitudes per wave source as [real, imag], the fairlead tensions' PSD in N^2/(rad/s))."""
-    python = python or sys.executable
+    amplitudes per wave source as [real, imag], the fairlead tensions' PSD in N^2/(rad/s)). RAFT's
+    presence is :func:`require_raft`'s to check; a failing RAFT run is a ValueError with its last line."""
     sea = {"hs_m": case.sea.hs_m, "tp_s": case.sea.tp_s, "gamma": case.sea.gamma,
            "heading_deg": math.degrees(case.sea.heading_rad)}
-    try:
-        done = subprocess.run([python, "-c", _RAFT_SCRIPT, str(design_path), json.dumps(sea), repr(min_freq_hz),
-                               repr(RAFT_MAX_FREQ_HZ)], capture_output=True, text=True)
-    except OSError as error:
-        raise RaftMissing(f"--raft-python = {python!r}: cannot be run ({error})") from None
+    done = subprocess.run([python or sys.executable, "-c", _RAFT_SCRIPT, str(design_path), json.dumps(sea),
+                           repr(min_freq_hz), repr(RAFT_MAX_FREQ_HZ)], capture_output=True, text=True)
     if done.returncode:
         tail = (done.stderr.strip().splitlines() or ["(no output)"])[-1]
-        if "No module named 'raft'" in done.stderr:
-            raise RaftMissing(f"RAFT is not installed for {python}: pip install openraft (it pulls in WISDEM; or "
-                              "give --raft-python an environment that has it)")
         raise ValueError(f"RAFT failed on {design_path}: {tail}")
     return json.loads(done.stdout.strip().splitlines()[-1])
 
