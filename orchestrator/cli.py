@@ -182,27 +182,22 @@ def _check(args) -> int:
     from moorcosim.orchestrator.system.file import load_system
 
     system = load_system(system_path(args.system))
-    if args.raft:   # before any run: the design file and RAFT itself
-        from moorcosim.orchestrator.peers.raft_hull import require_raft
-
-        require_raft(args.raft, args.raft_python)
     motion = {k: v for k, v in (("duration_s", args.duration), ("amplitude_m", args.amplitude),
                                 ("period_s", args.period)) if v is not None}
     with tempfile.TemporaryDirectory(prefix="moorcosim_check_") as tmp:
         log = peer_log_path(args.out) if args.out else Path(tmp) / "moordyn.log"
         if args.out:
             log.unlink(missing_ok=True)
-        rows, notes = check_system(system, args.case, args.offset, dynamics=not args.statics_only, peer_log=log,
-                                   **motion)
-        if args.raft:
-            from moorcosim.orchestrator.cosim.build import build_and_compile
+        hull, hull_notes = [], []
+        if args.raft:   # first: hull_rows checks the design file and RAFT before any run
             from moorcosim.orchestrator.peers.raft_hull import hull_rows
 
-            build_and_compile(Path(tmp) / "fmus", system)
             case = system.case(args.case if args.case is not None else system.case_names[0])
-            more, more_notes = hull_rows(system, case, args.raft, Path(tmp) / "fmus", args.raft_duration,
+            hull, hull_notes = hull_rows(system, case, args.raft, Path(tmp) / "fmus", args.raft_duration,
                                          args.raft_python)
-            rows, notes = rows + more, notes + more_notes
+        rows, notes = check_system(system, args.case, args.offset, dynamics=not args.statics_only, peer_log=log,
+                                   **motion)
+        rows, notes = rows + hull, notes + hull_notes
     print(f"moorcosim check: {system.title or args.system}")
     print(format_table(rows))
     for note in notes:

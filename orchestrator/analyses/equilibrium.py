@@ -104,11 +104,11 @@ def hull_fmu_parameters(system: System, case: str | Case, initial_state=None) ->
         initial_state.offsets if isinstance(initial_state, Equilibrium) else initial_state, dtype=float)
     if offsets.shape != (6,):
         raise ValueError(f"initial_state must give 6 offsets ({', '.join(DOFS)}), not shape {offsets.shape}")
-    parameters = hull_parameters(system.members_hull())
-    point = c.steady_point_m if c.steady_point_m is not None else system.hull.mass.cg_m if \
-        system.hull.kind == "members" else (0.0, 0.0, system.hull.cg_z_m)
-    for axis, force, at in zip("xyz", c.steady_force_N, point):
-        parameters[f"steady_force_{axis}"], parameters[f"steady_point_{axis}"] = float(force), float(at)
+    parameters = hull_parameters(system.members_hull())   # its steady_point_* default: the CG
+    for k, axis in enumerate("xyz"):
+        parameters[f"steady_force_{axis}"] = float(c.steady_force_N[k])
+        if c.steady_point_m is not None:
+            parameters[f"steady_point_{axis}"] = float(c.steady_point_m[k])
     parameters.update({"rho": env.rho_kg_m3, "g": env.g_m_s2, "depth": env.depth_m,
                        "hull_dt": system.analysis.macro_step_s})
     for name, value in zip(DOFS, offsets):

@@ -169,8 +169,10 @@ def _our_mass_and_volume(system: System) -> tuple[float, float]:
 def hull_rows(system: System, case: Case, design_path, fmu_dir, duration_s: float = 3600.0,
               python: str | None = None) -> tuple[list[CheckRow], list[str]]:
     """The hull rows and notes (module docstring): RAFT at two frequency steps, ours from a coupled
-    run of ``duration_s`` (s) after the ramp with the FMUs in ``fmu_dir``."""
+    run of ``duration_s`` (s) after the ramp with the FMUs built into ``fmu_dir``. The design file
+    and RAFT are checked first (:func:`require_raft`)."""
     from moorcosim.orchestrator.analyses.analysis import run_analysis
+    from moorcosim.orchestrator.cosim.build import build_and_compile
 
     if system.hull.kind != "members":
         raise ValueError("--raft: the system's hull must be a hull of members (kind = \"members\", as moorcosim "
@@ -182,6 +184,7 @@ def hull_rows(system: System, case: Case, design_path, fmu_dir, duration_s: floa
     fine = raft_responses(design_path, case, RAFT_MIN_FREQ_HZ / 2, python)
     peer, peer_coarse = _raft_band_stds(fine, band), _raft_band_stds(coarse, band)
     ramp = system.analysis.ramp_s
+    build_and_compile(Path(fmu_dir), system)
     results = run_analysis(system, case, "coupled", ramp + duration_s, fmu_dir)
     if not results.completed:
         raise ValueError(f"--raft: our coupled run stopped at {results.stopped_at_s:g} s ({results.stop_reason})")
