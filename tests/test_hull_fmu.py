@@ -5,7 +5,7 @@ import pytest
 from fmu_checks import bad_parameters_are_discarded
 
 from moorcosim.fmus.hull import WaterKinematics, free_floating_draft_m
-from moorcosim.fmus.hull.hull_model import tangent_rates
+from moorcosim.fmus.hull.hull_model import surface_rate_along_path, tangent_rates
 from moorcosim.fmus.hull.interface import (
     DEFAULT_STRIPS,
     MOTIONS,
@@ -31,6 +31,28 @@ WATER_INPUTS = [f"{stem}[{i}]" for stem, _, _ in WATER_FAMILIES for i in range(1
 OUTPUTS = ([f"fairlead{j}_{q}{a}" for j in range(1, 5) for q in ("", "v") for a in "xyz"]
            + [name for name, _, _ in MOTIONS] + list(RATE_NAMES) + ["wetted_length"]
            + [f"water_point_{a}[{i}]" for a in "xyz" for i in range(1, N + 1)])
+
+
+class SurfaceRates:
+    """The surface rate Hull.fmu moves its surface on over a step (hull_slave.py): along the water points'
+    paths from the elevation inputs of the last three steps (surface_rate_along_path), the elevation-rate
+    input in the first two steps."""
+
+    def __init__(self):
+        self.elevations, self.steps, self.last_s = [], [], 0.0
+
+    def copy(self):
+        other = SurfaceRates()
+        other.elevations, other.steps, other.last_s = [e.copy() for e in self.elevations], list(self.steps), self.last_s
+        return other
+
+    def water(self, water, step_s):
+        """``water`` with the rate the FMU uses over its next step of ``step_s``."""
+        elevations = [np.array(water.elevation_m, dtype=float)] + self.elevations
+        steps = [self.last_s] + self.steps
+        rate = surface_rate_along_path(elevations, steps)
+        self.elevations, self.steps, self.last_s = elevations[:2], steps[:1], step_s
+        return water if rate is None else water._replace(elevation_rate_m_s=rate)
 
 
 def library_outputs(model, state, surface_z):
@@ -64,12 +86,15 @@ def test_fmpy_equals_library_and_rolls_back(fmu_dir):
         expected = library_outputs(model, state, 0.0)
         np.testing.assert_allclose(host.get_real_vr(vout), expected, rtol=1e-13, atol=1e-12)
         saved, previous = None, None  # previous: the water inputs of the step before (tangent_rates)
+        surface = SurfaceRates()
         for k in range(60):
             forces, water, vector, rate = inputs_at(k * STEP_S, expected)
             host.set_real_vr(vin, np.concatenate([forces.ravel(), vector]))
             if k == 40:
                 saved, saved_state, saved_outputs, saved_previous = host.fmu.getFMUstate(), state.copy(), expected, previous
+                saved_surface = surface.copy()
             host.step(STEP_S)
+            water = surface.water(water, STEP_S)
             state = model.advance(state, STEP_S, water, forces, tangent_rates(water, previous, STEP_S))
             previous = (water.acceleration_m_s2, water.dynamic_pressure_Pa)
             # the water points are laid for the surface one step on: eta + h d(eta)/dt
@@ -82,6 +107,7 @@ def test_fmpy_equals_library_and_rolls_back(fmu_dir):
         forces, water, vector, rate = inputs_at(40 * STEP_S, saved_outputs)
         host.set_real_vr(vin, np.concatenate([forces.ravel(), vector]))
         host.step(STEP_S)
+        water = saved_surface.water(water, STEP_S)
         again = library_outputs(model, model.advance(saved_state, STEP_S, water, forces,
                                                      tangent_rates(water, saved_previous, STEP_S)),
                                 water.elevation_m + STEP_S * water.elevation_rate_m_s)

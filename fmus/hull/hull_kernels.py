@@ -23,6 +23,12 @@ the inputs. The members' constants are the arrays ``hydro, mf, mi, st`` of :mod:
 Wind. ``wind`` the packed windage constants (:func:`.wind_loads.pack_wind`), ``wind_velocity`` (n, 3) the
 wind at the wind points, held over the step like the fairlead forces; the loads are evaluated at each
 stage's pose and velocity. With no wind points (``wind_velocity`` of shape (0, 3)) that code is skipped.
+
+Interface Jacobians (docs/coupling.md). ``coupling`` (k, 12): per fairlead j its position at the start
+of the step x_j0 (3,), earth frame (m), then the line's stiffness K_j = dF_j/dx_j (3, 3) row-major
+(N/m); each stage then takes the fairlead force F_j + K_j (x_j - x_j0) at the stage's fairlead position
+x_j = x + R b_j, instead of the held F_j (Sadjina et al. 2017's first-order interface model). Of shape
+(0, 12): the held forces alone (the explicit coupling), that code skipped.
 """
 from __future__ import annotations
 
@@ -49,11 +55,13 @@ from .wind_loads import add_wind_loads
 
 __all__ = ["OK", "TILTED", "DRY", "ON_SEABED", "FACE_CUT", "BAD_INPUT", "NON_FINITE", "rotation_entries",
            "accelerations", "state_derivative", "advance_rk4", "advance_held", "inputs_finite", "hull_outputs",
-           "lay_points", "member_surfaces"]
+           "lay_points", "member_surfaces", "add_fairlead_jacobians", "coupling_starts", "NO_COUPLING"]
 
 BAD_INPUT, NON_FINITE = 4, 5
 B_MASS, B_INERTIA, B_SEABED, B_WEIGHT, B_CG_REST, B_STIFFNESS, B_DAMPING = 0, 1, 10, 11, 14, 17, 53
 B_STEADY_FORCE, B_STEADY_ARM, B_FAIRLEADS = 89, 92, 95
+#: ``coupling`` of the explicit scheme: no interface Jacobians (module docstring)
+NO_COUPLING = np.zeros((0, 12))
 
 
 @njit(cache=True)
@@ -100,15 +108,58 @@ def _euler_rates(phi, theta, p, q, r):
 
 
 @njit(cache=True)
+def add_fairlead_jacobians(body, y, rot, coupling, force, moment):
+    """Adds to force (3,) N and moment (3,) N m about the CG the interface-Jacobian terms of the
+    fairlead forces at the state y (12,) with rotation rot (3, 3): dF_j = K_j (x + R b_j - x_j0) at
+    each fairlead j, its moment (R b_j) x dF_j (coupling (k, 12): module docstring)."""
+    k = coupling.shape[0]
+    fairleads = body[B_FAIRLEADS:B_FAIRLEADS + 3 * k].reshape((k, 3))
+    for j in range(k):
+        arm = matvec3(rot, fairleads[j])
+        d0 = y[0] + arm[0] - coupling[j, 0]
+        d1 = y[1] + arm[1] - coupling[j, 1]
+        d2 = y[2] + arm[2] - coupling[j, 2]
+        fx = coupling[j, 3] * d0 + coupling[j, 4] * d1 + coupling[j, 5] * d2
+        fy = coupling[j, 6] * d0 + coupling[j, 7] * d1 + coupling[j, 8] * d2
+        fz = coupling[j, 9] * d0 + coupling[j, 10] * d1 + coupling[j, 11] * d2
+        force[0] += fx
+        force[1] += fy
+        force[2] += fz
+        moment[0] += arm[1] * fz - arm[2] * fy
+        moment[1] += arm[2] * fx - arm[0] * fz
+        moment[2] += arm[0] * fy - arm[1] * fx
+
+
+@njit(cache=True)
+def coupling_starts(y, body, stiffness):
+    """The ``coupling`` (k, 12) of the state y (12,) at the start of a step and the fairlead stiffnesses
+    (k, 3, 3) N/m (module docstring); (0, 12) when stiffness is empty (k = 0: the explicit scheme)."""
+    k = stiffness.shape[0]
+    out = np.empty((k, 12))
+    if k == 0:
+        return out
+    rot = _rotation(y[6], y[7], y[8])
+    fairleads = body[B_FAIRLEADS:B_FAIRLEADS + 3 * k].reshape((k, 3))
+    for j in range(k):
+        arm = matvec3(rot, fairleads[j])
+        for c in range(3):
+            out[j, c] = y[c] + arm[c]
+        for r in range(3):
+            for c in range(3):
+                out[j, 3 + 3 * r + c] = stiffness[j, r, c]
+    return out
+
+
+@njit(cache=True)
 def state_derivative(y, body, hydro, mf, mi, st, velocity, acceleration, pressure, surface, held_force, held_c, wind,
-                     wind_velocity, dy):
+                     wind_velocity, coupling, dy):
     """dy/dt (12,) of the state y (12,) (:mod:`.rigid_body`) into ``dy``; returns (status, member).
 
     body: packed constants (module docstring); hydro, mf, mi, st: the members (:mod:`.member_kernels`);
     water at the points: velocity, acceleration (N, 3) m/s, m/s2, pressure (N,) Pa; surface (M,) z over
     each member (m); held_force (3,): the sum of the fairlead forces plus the weight (N); held_c (3, 3):
     sum_j b_j F_j^T (body-fixed fairlead b_j, force F_j), so that sum_j (R b_j) x F_j = eps_ikl (R C)_kl;
-    wind, wind_velocity: the windage (module docstring).
+    wind, wind_velocity: the windage; coupling (k, 12) or (0, 12): the interface Jacobians (module docstring).
     """
     phi, theta, psi, p, q, r = y[6], y[7], y[8], y[9], y[10], y[11]
     rot = _rotation(phi, theta, psi)
@@ -128,6 +179,8 @@ def state_derivative(y, body, hydro, mf, mi, st, velocity, acceleration, pressur
     moment[0] += g[1, 2] - g[2, 1]
     moment[1] += g[2, 0] - g[0, 2]
     moment[2] += g[0, 1] - g[1, 0]
+    if coupling.shape[0] > 0:
+        add_fairlead_jacobians(body, y, rot, coupling, force, moment)
     if wind_velocity.shape[0] > 0:
         add_wind_loads(wind, rot, y[3:6], w, wind_velocity, force, moment)
     inertia_earth = mat3(mat3(rot, body[B_INERTIA:B_INERTIA + 9].reshape((3, 3))), rot.T.copy())
@@ -171,10 +224,11 @@ def _move_rows(held, rate, tau, out):
 
 @njit(cache=True)
 def advance_rk4(y, duration_s, n_steps, body, hydro, mf, mi, st, velocity, acceleration, pressure, surface,
-                velocity_rate, acceleration_rate, pressure_rate, surface_rate, held_force, held_c, wind, wind_velocity):
+                velocity_rate, acceleration_rate, pressure_rate, surface_rate, held_force, held_c, wind, wind_velocity,
+                coupling):
     """The state after duration_s (s) in n_steps classical fourth-order Runge-Kutta steps with the
-    forces held and the water moving on its tangent from its values at the start (each input plus tau
-    times its rate, all of the same shapes; rates of 0: held), the wind held. Returns (status, member, state): on a
+    forces held (plus their interface-Jacobian terms, ``coupling``) and the water moving on its tangent
+    from its values at the start (each input plus tau times its rate, all of the same shapes; rates of 0: held), the wind held. Returns (status, member, state): on a
     failure the status, the member and the stage state where it failed."""
     h = duration_s / n_steps
     k1, k2, k3, k4 = np.empty(12), np.empty(12), np.empty(12), np.empty(12)
@@ -198,7 +252,7 @@ def advance_rk4(y, duration_s, n_steps, body, hydro, mf, mi, st, velocity, accel
             _move(pressure, pressure_rate, tau, p_t)
             _move(surface, surface_rate, tau, s_t)
             status, member = state_derivative(ys, body, hydro, mf, mi, st, u_t, a_t, p_t, s_t, held_force, held_c, wind,
-                                              wind_velocity, k)
+                                              wind_velocity, coupling, k)
             if status != OK:
                 return status, member, ys
         y = y + (h / 6.0) * (k1 + 2.0 * (k2 + k3) + k4)
@@ -253,18 +307,19 @@ def held_forces(body, forces):
 
 @njit(cache=True)
 def advance_held(y, duration_s, n_steps, body, hydro, mf, mi, st, forces, velocity, acceleration, pressure, elevation,
-                 elevation_rate, velocity_rate, acceleration_rate, pressure_rate, wind, wind_velocity):
+                 elevation_rate, velocity_rate, acceleration_rate, pressure_rate, wind, wind_velocity, stiffness):
     """:func:`advance_rk4` from the raw held inputs; returns (status, member, state).
 
     forces (k, 3) N on the fairleads; velocity, acceleration (N, 3) m/s, m/s2, pressure (N,) Pa and
     elevation (N,) m at the water points. The rates, each empty for none (the input held still over
     the step): elevation_rate (N,) m/s, velocity_rate (N, 3) m/s2, acceleration_rate (N, 3) m/s3,
-    pressure_rate (N,) Pa/s; the wind (module docstring). Every input is checked finite first (else
-    BAD_INPUT), and the result (else NON_FINITE).
+    pressure_rate (N,) Pa/s; the wind (module docstring); stiffness (k, 3, 3) N/m the fairleads' interface
+    Jacobians dF_j/dx_j, or of shape (0, 3, 3) for none (held forces). Every input is checked finite
+    first (else BAD_INPUT), and the result (else NON_FINITE).
     """
     if not (inputs_finite(forces, velocity, acceleration, pressure, elevation, elevation_rate)
             and _finite(velocity_rate) and _finite(acceleration_rate) and _finite(pressure_rate)
-            and _finite(wind_velocity)):
+            and _finite(wind_velocity) and _finite(stiffness)):
         return BAD_INPUT, -1, y.copy()
     held_force, held_c = held_forces(body, forces)
     surface = member_surfaces(mi, elevation, elevation_rate[:0], 0.0)
@@ -275,7 +330,7 @@ def advance_held(y, duration_s, n_steps, body, hydro, mf, mi, st, forces, veloci
     p_rate = pressure_rate if pressure_rate.shape[0] > 0 else np.zeros_like(pressure)
     status, member, out = advance_rk4(y, duration_s, n_steps, body, hydro, mf, mi, st, velocity, acceleration,
                                       pressure, surface, u_rate, a_rate, p_rate, surface_rate, held_force, held_c,
-                                      wind, wind_velocity)
+                                      wind, wind_velocity, coupling_starts(y, body, stiffness))
     if status == OK and not _finite(out):
         return NON_FINITE, -1, out
     return status, member, out

@@ -42,10 +42,13 @@ from .rigid_body import EULER, OMEGA, POSITION, STATE_SIZE, VELOCITY, euler_rate
 from .spar import Spar
 from .wind_loads import NO_WIND, add_wind_loads, pack_wind, wind_points
 
+#: no interface Jacobians: the fairlead forces held over a step
+_NO_STIFFNESS = np.zeros((0, 3, 3))
+
 #: air density of the ISO standard atmosphere at sea level, 15 deg C, kg/m3 (the default of ``air_density_kg_m3``)
 AIR_DENSITY_KG_M3 = 1.225
 
-__all__ = ["HullModel", "HullOutputs", "WaterKinematics", "WaterRates", "tangent_rates"]
+__all__ = ["HullModel", "HullOutputs", "WaterKinematics", "WaterRates", "surface_rate_along_path", "tangent_rates"]
 
 #: the held inputs as check_inputs names them, with their units
 _FIELDS = (("fairlead_forces_N", "N"), ("water_velocity_m_s", "m/s"), ("water_acceleration_m_s2", "m/s2"),
@@ -87,6 +90,39 @@ def tangent_rates(water: WaterKinematics, previous: tuple | None, step_s: float,
     np.subtract(water.dynamic_pressure_Pa, previous[1], out=out.dynamic_pressure_Pa_s)
     np.divide(out.acceleration_m_s3, step_s, out=out.acceleration_m_s3)
     np.divide(out.dynamic_pressure_Pa_s, step_s, out=out.dynamic_pressure_Pa_s)
+    return out
+
+
+def surface_rate_along_path(elevations_m, steps_s, out=None) -> np.ndarray | None:
+    """d(eta)/dt along the water points' own paths (N,), m/s, from the elevation inputs of the last
+    steps: ``elevations_m`` the inputs (N,) at t_k, t_k-1, t_k-2 (newest first; two or three of them),
+    ``steps_s`` the steps between them (t_k - t_k-1, t_k-1 - t_k-2), s. Three: the derivative at t_k of
+    the parabola through them (second order; for equal steps h, (3 eta_k - 4 eta_k-1 + eta_k-2) / (2 h));
+    two: the backward difference (first order). None with fewer, or a step that is not > 0.
+
+    Why (docs/coupling.md, The surface): the point whose elevation lays a member's strips moves with
+    the hull (surge, pitch, and along the axis as the wetted length changes), so the surface it meets
+    changes at d(eta)/dt + v . grad(eta), not at the waves' local d(eta)/dt at a fixed (x, y). Moved on
+    the local rate, the surface over a step is off by a term first order in h and correlated with the
+    motion, which biases the drift: on the reference case at h = 0.1 s the quasi-static LF surge std
+    was 6.8 % above the monolithic solution, 0.2 % with this rate.
+    """
+    n = len(elevations_m)
+    if n < 2 or not all(step > 0.0 for step in steps_s[:n - 1]):
+        return None
+    e0, e1 = elevations_m[0], elevations_m[1]
+    if out is None:
+        out = np.empty(np.shape(e0))
+    h2 = steps_s[0]
+    if n == 2:
+        np.subtract(e0, e1, out=out)
+        np.divide(out, h2, out=out)
+        return out
+    h1, e2 = steps_s[1], elevations_m[2]
+    c0, c1, c2 = (2.0 * h2 + h1) / (h2 * (h1 + h2)), (h1 + h2) / (h1 * h2), h2 / (h1 * (h1 + h2))
+    np.multiply(e0, c0, out=out)
+    out -= c1 * np.asarray(e1)
+    out += c2 * np.asarray(e2)
     return out
 
 
@@ -389,7 +425,7 @@ class HullModel:
         surfaces = self.surfaces(water.elevation_m)
         held_force, held_c = kernels.held_forces(self._body, np.ascontiguousarray(forces))
         status, member = kernels.state_derivative(y, self._body, *self._members, *self._water_arrays(water), surfaces,
-                                                  held_force, held_c, self._wind, wind, dy)
+                                                  held_force, held_c, self._wind, wind, kernels.NO_COUPLING, dy)
         if status != kernels.OK:
             self._raise_state_error(status, member, y, surfaces)
         return dy
@@ -403,20 +439,26 @@ class HullModel:
                                 *self._water_arrays(water), self.surfaces(water.elevation_m))
 
     def advance(self, state, duration_s: float, water: WaterKinematics | None = None,
-                fairlead_forces_N=None, water_rates: WaterRates | None = None, wind_velocity_m_s=None) -> np.ndarray:
+                fairlead_forces_N=None, water_rates: WaterRates | None = None, wind_velocity_m_s=None,
+                fairlead_stiffness_N_m=None) -> np.ndarray:
         """The state (12,) after duration_s (s, > 0) with the inputs held, the water on its tangent where
         rates are given (the elevation's in ``water``, the others in ``water_rates``), the wind (n_w, 3)
         m/s at the wind points held (default still air): RK4 in ceil(duration / max_step) equal steps.
-        Raises InputError for bad inputs, HullStateError if the hull leaves the model's range."""
+        ``fairlead_stiffness_N_m`` (k, 3, 3), N/m: the lines' interface Jacobians dF_j/dx_j; given, each
+        stage takes F_j + K_j (x_j - x_j0) at its fairlead position x_j, x_j0 that at the start
+        (docs/coupling.md); None: the forces held. Raises InputError for bad inputs, HullStateError if
+        the hull leaves the model's range."""
         duration_s, arrays, n = self._held(duration_s, water, fairlead_forces_N)
+        stiffness = self.stiffness_input(fairlead_stiffness_N_m)
         wind = self.wind_input(wind_velocity_m_s)
         # one compiled call: finiteness of the inputs, the held values, RK4, finiteness of the result
         rates = _NO_RATES if water_rates is None else self._shaped_rates(water_rates)
         status, member, y = kernels.advance_held(np.asarray(state, dtype=float), duration_s, n, self._body,
-                                                 *self._members, *arrays, *rates, self._wind, wind)
+                                                 *self._members, *arrays, *rates, self._wind, wind, stiffness)
         if status != kernels.OK:
             if status == kernels.BAD_INPUT:
                 self._name_non_finite(arrays)
+                check_finite("fairlead_stiffness_N_m", stiffness, "N/m")
                 for name, unit, value in zip(WaterRates._fields, ("m/s2", "m/s3", "Pa/s"), rates):
                     check_finite(f"water_rates.{name}", value, unit)
                 check_finite("wind_velocity_m_s", wind, "m/s")
@@ -424,6 +466,17 @@ class HullModel:
                 raise HullStateError("the hull state became non-finite")
             self._raise_state_error(status, member, y, self.surfaces(arrays[4]))
         return y
+
+    def stiffness_input(self, fairlead_stiffness_N_m=None) -> np.ndarray:
+        """The fairlead stiffnesses as a C-contiguous (k, 3, 3) float array, N/m (None: (0, 3, 3), the
+        forces held); InputError for another shape (finiteness: the caller's)."""
+        if fairlead_stiffness_N_m is None:
+            return _NO_STIFFNESS
+        stiffness = np.ascontiguousarray(fairlead_stiffness_N_m, dtype=float)
+        if stiffness.shape != (self.n_fairleads, 3, 3):
+            raise InputError("fairlead_stiffness_N_m", list(stiffness.shape),
+                             f"must have shape [{self.n_fairleads}, 3, 3]", "N/m")
+        return stiffness
 
     # -- wind ------------------------------------------------------------------------------------------
     def wind_input(self, wind_velocity_m_s=None) -> np.ndarray:

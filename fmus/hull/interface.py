@@ -46,6 +46,11 @@ points: the spar's keel and top stations and its 39 strips, the first 41 query p
 default Waves.fmu (57: the other 16 serve the lines' water nodes). Unconnected, the water inputs are
 0: still water.
 
+Interface Jacobians (docs/coupling.md). Line j's stiffness dF/dx at its fairlead, the inputs
+``fairlead{j}_k{r}{c}`` (N/m, last in the table), makes the hull take F_j + K_j (x_j - x_j0) in every
+Runge-Kutta stage of a step (x_j0 the fairlead at the step's start) instead of the held F_j; unconnected
+(all 0) the forces are held over the step, the explicit coupling.
+
 Wind (docs/hull-members.md, Wind). A hull with windage areas or a rotor (:mod:`.wind_loads`; none in
 the default build, whose variables are unchanged) has n_w wind points, fixed when the FMU is built
 (the hull's ``wind_areas`` and ``rotor``): area i = 1..n_a the parameters ``wind_area{i}_area``,
@@ -400,6 +405,8 @@ def hull_table(hull: MembersHull | None = None, components: int = 0, displaced_v
                     for i in range(1, n_points + 1)]
     wind_params, wind_inputs, wind_outputs = _wind_variables(hull, values)
     params, inputs, outputs = params + wind_params, inputs + wind_inputs, outputs + wind_outputs
+    # last in the table, so that every other variable keeps its value reference
+    outputs += fairlead_stiffness_inputs(n_lines)
     plural = 's' if len(hull.members) != 1 else ''
     text = (f"Potential-flow hull: 6-DOF rigid body, Cummins' equation with linear radiation, excitation and "
             f"Newman drift from wave components, Morison drag on {len(hull.members)} member{plural}, fairlead forces "
@@ -407,6 +414,17 @@ def hull_table(hull: MembersHull | None = None, components: int = 0, displaced_v
             f"Members hull ({len(hull.members)} member{plural}): 6-DOF rigid body with hydrostatics and Morison loads "
             "on the instantaneous wetted length of each member, fairlead forces as inputs")
     return VariableTable("Hull", text, tuple(params + inputs + outputs))
+
+
+def fairlead_stiffness_inputs(n_lines: int) -> list:
+    """The interface-Jacobian inputs ``fairlead{j}_k{r}{c}`` (j = 1..n_lines; r, c in x, y, z, row-major),
+    N/m: d(fairlead{j}_f{r})/d(fairlead{j}_{c}), the stiffness of line j at the fairlead position where
+    its force input was evaluated (MooringLine.fmu's ``fairlead_k{r}{c}``). 0 (unconnected): the force
+    held over a step (docs/coupling.md)."""
+    return [real(f"fairlead{j}_k{r}{c}", "input", "N/m",
+                 f"interface Jacobian of line {j}: d(fairlead{j}_f{r})/d(fairlead{j}_{c}), earth frame; within a step "
+                 f"the hull takes fairlead{j}_f + K (x - x0), x0 the fairlead at the step's start; 0: the force held", 0.0)
+            for j in range(1, n_lines + 1) for r in "xyz" for c in "xyz"]
 
 
 def _rest_points(hull: MembersHull) -> np.ndarray:

@@ -42,6 +42,8 @@ from .hull_kernels import (
     B_STIFFNESS,
     BAD_INPUT,
     accelerations,
+    add_fairlead_jacobians,
+    coupling_starts,
     held_forces,
     inputs_finite,
     member_surfaces,
@@ -174,9 +176,10 @@ def _axial_drag(cf, ae, s, v, w, u, force, moment, r):
 
 @njit(cache=True)
 def potential_derivative(y, body, pot, rad_a, rad_band, rad_b, rad_c, hydro, mf, mi, st, velocity, surface, waves, held_force,
-                         held_c, wind, wind_velocity, dy):
+                         held_c, wind, wind_velocity, coupling, dy):
     """dy/dt (12 + n_s,) of the state y into dy; returns (status, member). ``waves`` (6,): F_exc + F_drift
-    about the CG (:func:`wave_loads`), N and N m.
+    about the CG (:func:`wave_loads`), N and N m; coupling (k, 12) or (0, 12): the fairleads' interface
+    Jacobians (:mod:`.hull_kernels`).
 
     (M + A_inf) [dv/dt, alpha] = held (fairleads, weight, steady load) + rho g V0 ez at the reference
     point + drag + wind - C q - c z + F_exc + F_drift - K_add q - B_add dq/dt - gyroscopic; dz/dt = a z + b u.
@@ -203,6 +206,8 @@ def potential_derivative(y, body, pot, rad_a, rad_band, rad_b, rad_c, hydro, mf,
     moment[0] += g[1, 2] - g[2, 1]
     moment[1] += g[2, 0] - g[0, 2]
     moment[2] += g[0, 1] - g[1, 0]
+    if coupling.shape[0] > 0:
+        add_fairlead_jacobians(body, y, rot, coupling, force, moment)
     if wind_velocity.shape[0] > 0:
         add_wind_loads(wind, rot, y[3:6], w, wind_velocity, force, moment)
     # the buoyancy at rest, at the reference point: its moment about the CG turns with the body
@@ -260,8 +265,9 @@ def potential_derivative(y, body, pot, rad_a, rad_band, rad_b, rad_c, hydro, mf,
 @njit(cache=True)
 def advance_potential(y, duration_s, n_steps, body, pot, rad_a, rad_band, rad_b, rad_c, hydro, mf, mi, st, velocity,
                       acceleration, surface, surface_rate, omega, zeta_re, zeta_im, x_re, x_im, drift, held_force,
-                      held_c, wind, wind_velocity):
-    """The state after duration_s (s) in n_steps classical RK4 steps, the fairlead forces held, the
+                      held_c, wind, wind_velocity, coupling):
+    """The state after duration_s (s) in n_steps classical RK4 steps, the fairlead forces held (plus their
+    interface-Jacobian terms, ``coupling``), the
     water velocity and the surfaces on their tangents (rates: the acceleration input, surface_rate),
     the wave components turning at their frequencies, the wind held. Returns (status, member, state)."""
     h = duration_s / n_steps
@@ -299,7 +305,7 @@ def advance_potential(y, duration_s, n_steps, body, pot, rad_a, rad_band, rad_b,
             for m in range(surface.shape[0]):
                 s_t[m] = surface[m] + tau * surface_rate[m]
             status, member = potential_derivative(ys, body, pot, rad_a, rad_band, rad_b, rad_c, hydro, mf, mi, st, u_t, s_t,
-                                                  waves, held_force, held_c, wind, wind_velocity, k)
+                                                  waves, held_force, held_c, wind, wind_velocity, coupling, k)
             if status != OK:
                 return status, member, ys
         y = y + (h / 6.0) * (k1 + 2.0 * (k2 + k3) + k4)
@@ -312,13 +318,15 @@ def advance_potential(y, duration_s, n_steps, body, pot, rad_a, rad_band, rad_b,
 @njit(cache=True)
 def advance_held(y, duration_s, n_steps, body, pot, rad_a, rad_band, rad_b, rad_c, hydro, mf, mi, st, forces, velocity,
                  acceleration, pressure, elevation, elevation_rate, omega, zeta_re, zeta_im, x_re, x_im, drift, wind,
-                 wind_velocity):
+                 wind_velocity, stiffness):
     """:func:`advance_potential` from the raw held inputs (those of :func:`.hull_kernels.advance_held`:
     forces (k, 3) N, velocity, acceleration (N, 3), pressure (N,), elevation (N,), its rate (N,) or
-    empty), the wave components and the wind (module docstring); returns (status, member, state). Every
-    input is checked finite first (else BAD_INPUT), and the result (else NON_FINITE)."""
+    empty), the wave components, the wind (module docstring) and the fairlead stiffnesses (k, 3, 3) N/m
+    or (0, 3, 3) (:func:`.hull_kernels.advance_held`); returns (status, member, state). Every input is
+    checked finite first (else BAD_INPUT), and the result (else NON_FINITE)."""
     if not (inputs_finite(forces, velocity, acceleration, pressure, elevation, elevation_rate)
-            and np.all(np.isfinite(zeta_re)) and np.all(np.isfinite(zeta_im)) and np.all(np.isfinite(wind_velocity))):
+            and np.all(np.isfinite(zeta_re)) and np.all(np.isfinite(zeta_im)) and np.all(np.isfinite(wind_velocity))
+            and np.all(np.isfinite(stiffness))):
         return BAD_INPUT, -1, y.copy()
     held_force, held_c = held_forces(body, forces)
     surface = member_surfaces(mi, elevation, elevation_rate[:0], 0.0)
@@ -326,4 +334,4 @@ def advance_held(y, duration_s, n_steps, body, pot, rad_a, rad_band, rad_b, rad_
         else np.zeros(mi.shape[0])
     return advance_potential(y, duration_s, n_steps, body, pot, rad_a, rad_band, rad_b, rad_c, hydro, mf, mi, st, velocity,
                              acceleration, surface, surface_rate, omega, zeta_re, zeta_im, x_re, x_im, drift,
-                             held_force, held_c, wind, wind_velocity)
+                             held_force, held_c, wind, wind_velocity, coupling_starts(y, body, stiffness))

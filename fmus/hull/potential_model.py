@@ -271,13 +271,16 @@ class PotentialHullModel(HullModel):
 
     # -- dynamics --------------------------------------------------------------------------------------
     def advance(self, state, duration_s: float, water: WaterKinematics | None = None, fairlead_forces_N=None,
-                water_rates=None, waves: WavePhasors | None = None, wind_velocity_m_s=None) -> np.ndarray:
+                water_rates=None, waves: WavePhasors | None = None, wind_velocity_m_s=None,
+                fairlead_stiffness_N_m=None) -> np.ndarray:
         """The state (12 + n_s,) after duration_s (s, > 0): RK4 in ceil(duration / max_step) equal steps,
-        the fairlead forces (k, 3) N held, the drag members' water on its tangent (velocity by the
-        acceleration input, the surface by the elevation rate), the wave components ``waves`` turning
-        at their frequencies (None: no waves), the wind (n_w, 3) m/s at the wind points held (None: still
-        air). InputError for bad inputs, HullStateError out of range."""
+        the fairlead forces (k, 3) N held (with the interface Jacobians ``fairlead_stiffness_N_m``
+        (k, 3, 3) N/m, as :meth:`.hull_model.HullModel.advance`), the drag members' water on its tangent
+        (velocity by the acceleration input, the surface by the elevation rate), the wave components
+        ``waves`` turning at their frequencies (None: no waves), the wind (n_w, 3) m/s at the wind points
+        held (None: still air). InputError for bad inputs, HullStateError out of range."""
         duration_s, arrays, n = self._held(duration_s, water, fairlead_forces_N)
+        stiffness = self.stiffness_input(fairlead_stiffness_N_m)
         wind = self.wind_input(wind_velocity_m_s)
         y = np.asarray(state, dtype=float)
         if y.shape != (STATE_SIZE + self.n_radiation_states,):
@@ -291,10 +294,11 @@ class PotentialHullModel(HullModel):
         # one compiled call: the inputs' finiteness, the held values, the surfaces, RK4, the result's finiteness
         status, member, out = kernels.advance_held(
             y, duration_s, n, self._body, self._pot, *self._rad, *self._members, *arrays,
-            self._omega, re, im, x_re, x_im, drift, self._wind, wind)
+            self._omega, re, im, x_re, x_im, drift, self._wind, wind, stiffness)
         if status != kernels.OK:
             if status == kernels.BAD_INPUT:
                 self._name_non_finite(arrays)
+                check_finite("fairlead_stiffness_N_m", stiffness, "N/m")
                 check_finite("component_re", np.asarray(re, dtype=float), "m")
                 check_finite("component_im", np.asarray(im, dtype=float), "m")
                 check_finite("wind_velocity_m_s", wind, "m/s")
@@ -325,7 +329,7 @@ class PotentialHullModel(HullModel):
         kernels.wave_loads(re, im, x_re, x_im, drift, loads)
         status, member = kernels.potential_derivative(
             y, self._body, self._pot, *self._rad, *self._members, np.ascontiguousarray(water.velocity_m_s, dtype=float),
-            surface, loads, held_force, held_c, self._wind, wind, dy)
+            surface, loads, held_force, held_c, self._wind, wind, hull_kernels.NO_COUPLING, dy)
         if status != kernels.OK:
             self._raise_state_error(status, member, y, surface)
         return dy

@@ -3,6 +3,14 @@
 Defaults are line 1 of the reference case at rest (``docs/reference-case.md``): the anchor
 placed so that the top tension at the design-draft fairlead is the 1.37e7 N pretension, the
 fairlead inputs at that fairlead. So the FMU runs standalone out of the box.
+
+The last nine outputs, ``fairlead_kxx`` .. ``fairlead_kzz`` (row-major, N/m), are the interface
+Jacobian d(fairlead_f{r})/d(fairlead_{c}) of the force of the line on the fairlead with respect to
+the fairlead position, earth frame, for a master that couples implicitly or predicts the line's
+reaction: quasi-static mode the catenary's (exact, with the forces), dynamic mode the quasi-static
+stiffness of the same line (its catenary, frictionless, at the fairlead's position at the end of the
+step), since the finite elements have no cheap tangent; 0 once the line has broken. They come after every other
+variable so that those keep their value references.
 """
 from __future__ import annotations
 
@@ -65,11 +73,20 @@ SEGMENT_FAMILIES = ("segment_max_tension", "segment_clearance", "segment_anchor_
                     "segment_fairlead_end_tension")
 
 
+#: (row, column) of the fairlead stiffness outputs ``fairlead_k{row}{column}``, row-major, the last
+#: variables of the table: d(fairlead force along row)/d(fairlead position along column), N/m
+#: (:meth:`.quasi_static.QuasiStaticLine.stiffness_N_m`)
+STIFFNESS_OUTPUTS = tuple((r, c) for r in "xyz" for c in "xyz")
+
+
 def mooring_line_table(water_nodes: int = DEFAULT_WATER_NODES, node_outputs: int = 0,
                        segment_outputs: int = DEFAULT_SEGMENT_OUTPUTS) -> VariableTable:
     """The MooringLine.fmu interface, with ``water_nodes`` top nodes taking water kinematics,
     ``node_outputs`` node-position outputs (0: none; else n_elements + 1) and the values of up to
-    ``segment_outputs`` segments (:data:`SEGMENT_FAMILIES`, :mod:`.segments`)."""
+    ``segment_outputs`` segments (:data:`SEGMENT_FAMILIES`, :mod:`.segments`), and last the nine
+    fairlead stiffness outputs ``fairlead_k{r}{c}`` (:data:`STIFFNESS_OUTPUTS`, N/m): the interface
+    Jacobian d(fairlead force)/d(fairlead position) of the force of the line on the fairlead, earth
+    frame; negative semi-definite without seabed friction; 0 once broken."""
     from .line_type import reference_line_type
 
     lt = reference_line_type()
@@ -163,6 +180,12 @@ def mooring_line_table(water_nodes: int = DEFAULT_WATER_NODES, node_outputs: int
                            "tension at the fairlead-side end of segment i (i = 1 at the anchor) now: the catenary's "
                            "just below the joint above it (the last segment: the fairlead tension), the finite "
                            "elements' node tension at its last node; 0 beyond the line's segments and once broken")
+    # last, so that every variable above keeps its value reference
+    outputs += [real(f"fairlead_k{r}{c}", "output", "N/m", f"interface Jacobian: d(fairlead_f{r})/d(fairlead_{c}), "
+                     "the fairlead force's derivative with respect to the fairlead position, earth frame "
+                     "(quasi-static: the catenary's; dynamic: the catenary's at the fairlead at the end of the step, "
+                     "the line's quasi-static stiffness); 0 once broken", 0.0)
+                for r, c in STIFFNESS_OUTPUTS]
     return VariableTable(
         "MooringLine",
         "One mooring line between a pinned anchor and a moving fairlead: elastic catenary "

@@ -7,6 +7,17 @@ the velocity input, MoorDyn's convention); its outputs are those at the end of t
 The ``composition`` parameter (JSON) makes the line multi-segment, ``break_time`` breaks it
 (:class:`~moorcosim.fmus.mooring_line.breaking.BreakableLine`: from then on zero forces, ``broken``
 true, one info message; node positions keep their last values).
+
+Fairlead stiffness. The last nine outputs ``fairlead_kxx`` .. ``fairlead_kzz`` (N/m, row-major) are
+the interface Jacobian d(fairlead_f{r})/d(fairlead_{c}), earth frame (negative semi-definite without
+friction). Quasi-static mode: the catenary's, from the solution of the forces (written with them,
+a few microseconds). Dynamic mode: the finite elements have no cheap tangent, so they are the
+quasi-static stiffness of the same line (a companion catenary, frictionless, of the same
+composition, anchor, water and seabed, built in setup) at the fairlead node's position now, the end
+of the last step (where the force outputs are: the position input plus the step times the velocity
+input); they are the FMU's lazy outputs, solved only when a master reads one after a step. Should that catenary have no solution there (or the line no catenary,
+e.g. a floating segment), they keep their previous values (0 at first) and one warning is logged.
+Once broken they are 0.
 No ``from __future__`` import here: pythonfmu prepends a line to this file at build time.
 """
 
@@ -22,11 +33,13 @@ from moorcosim.fmus.mooring_line.interface import (
     DEFAULT_SEGMENT_OUTPUTS,
     DEFAULT_WATER_NODES,
     SEGMENT_FAMILIES,
+    STIFFNESS_OUTPUTS,
     build_line,
     fmu_error,
     line_composition,
     mooring_line_table,
 )
+from moorcosim.fmus.mooring_line.quasi_static import quasi_static_line
 
 
 class MooringLine(TableSlave):
@@ -44,6 +57,10 @@ class MooringLine(TableSlave):
         self._forces = slice(index("fairlead_fx"), index("min_tension") + 1)
         assert self._forces.stop - self._forces.start == 9
         self._slack, self._broken = index("slack"), index("broken")
+        # the nine stiffness outputs, row-major and contiguous (the table's last variables)
+        names = [f"fairlead_k{r}{c}" for r, c in STIFFNESS_OUTPUTS]
+        self._stiffness = slice(index(names[0]), index(names[-1]) + 1)
+        assert [v.name for v in self.table.variables[self._stiffness]] == names
         if water_nodes:
             # the x, y, z families of each water input follow one another in the table: one slice
             # each, read as a (3, water_nodes) block
@@ -63,6 +80,8 @@ class MooringLine(TableSlave):
         if positions and positions != list(range(positions[0], positions[-1] + 1)):
             raise ValueError("MooringLine: the node position and segment outputs must be contiguous")
         self.line = None
+        self.dynamic = False
+        self._companion = None  # dynamic mode: the quasi-static line whose stiffness is output
 
     def kernel_set(self, parameters):
         return f"MooringLine {parameters['mode']}"  # the catenary's kernels or the rod's
@@ -98,8 +117,19 @@ class MooringLine(TableSlave):
         if self.use_water:  # (water_nodes, 3) views of the input families (the wrapper never rebinds self.real)
             k = self.water_nodes
             self._water_views = (self.real[self._water_u].reshape(3, k).T, self.real[self._water_a].reshape(3, k).T)
-        # quasi-static: the node positions are computed when they are read (they cost more than the forces)
-        self.lazy_outputs = None if self.dynamic or not self._positions else self._positions
+        # quasi-static: the node positions are computed when they are read (they cost more than the
+        # forces); dynamic: the stiffness, a catenary solve
+        self.lazy_outputs = self._stiffness if self.dynamic else self._positions
+        self._companion, self._companion_warned = None, False
+        self.real[self._stiffness] = 0.0
+        if self.dynamic:
+            try:
+                self._companion = quasi_static_line(
+                    composition, (parameters["anchor_x"], parameters["anchor_y"], parameters["anchor_z"]),
+                    rho_kg_m3=parameters["rho"], g_m_s2=parameters["g"], seabed_z_m=-parameters["depth"],
+                    friction_coefficient=0.0)
+            except InputError as error:
+                self._warn_stiffness(f"the line has no quasi-static catenary ({fmu_error(error)})")
         if self.dynamic and self.water_nodes:
             # where the water-node position outputs come from in the unknown vector: x of the top
             # water_nodes nodes (fairlead first), then y, then z, as the outputs are laid out
@@ -140,15 +170,24 @@ class MooringLine(TableSlave):
             return
         if broken:  # the broken line is no longer computed; its positions keep their last values
             forces = BROKEN_FORCES
+            real[self._stiffness] = 0.0
             if self.segment_outputs:
                 self._write_segments(())
         else:  # quasi-static: the catenary at the fairlead position now
             try:
-                forces = self.line.solve_forces(real[self._fairlead])[0]
+                forces, state = self.line.solve_forces(real[self._fairlead])
             except InputError as error:
                 raise fmu_error(error) from None
+            real[self._stiffness] = self.model.stiffness_N_m(state).ravel()  # exact, with the forces
         real[self._forces] = forces
         self.other[self._slack] = bool(forces.min_tension_N <= 0.0)
+
+    def _warn_stiffness(self, why):
+        """Log, once per setup, that the dynamic mode's stiffness outputs are not computed and why."""
+        if not self._companion_warned:
+            self._companion_warned = True
+            self.log(f"MooringLine '{self.instance_name}' at t = {self.time_s:.6g} s: the fairlead stiffness "
+                     f"outputs (fairlead_k*): {why}", Fmi2Status.warning)
 
     def _write_segments(self, values):
         """The segment values (a :class:`~moorcosim.fmus.mooring_line.segments.SegmentValues`, each
@@ -161,10 +200,25 @@ class MooringLine(TableSlave):
 
     def update_lazy_outputs(self, time_s):
         """Quasi-static mode: the node positions and the segment values of the catenary last solved
-        (the positions kept once broken; the segment values then 0)."""
+        (the positions kept once broken; the segment values then 0). Dynamic mode: the stiffness
+        (module docstring)."""
         if self.line.broken:
             return
         real = self.real
+        if self.dynamic:
+            if self._companion is None:
+                return
+            # at the fairlead node now, the end of the last step (x + h v of its inputs): where the
+            # force outputs are
+            fairlead = self.model.integrator.x[self.model.line.node_r[-1]]
+            try:
+                state = self._companion.solve_forces(fairlead)[1]
+            except InputError as error:  # keep the previous values
+                self._warn_stiffness(f"the catenary has no solution at fairlead = {fairlead.tolist()} m "
+                                     f"({fmu_error(error)}); they keep their previous values")
+                return
+            real[self._stiffness] = self._companion.stiffness_N_m(state).ravel()
+            return
         state = self.model.get_state()
         if self.water_nodes or self.node_outputs:
             nodes = self.model.node_positions(state, self._qs_arc_lengths)
@@ -177,10 +231,14 @@ class MooringLine(TableSlave):
             self._write_segments(self.model.segment_values(state))
 
     def get_physics_state(self):
-        # (broken, when, the model's state: the dynamic line's, or the quasi-static line's last solution,
-        # which the lazy positions come from)
-        return None if self.line is None else self.line.get_state()
+        # ((broken, when, the model's state: the dynamic line's, or the quasi-static line's last solution,
+        # which the lazy positions come from), the companion catenary's last solution: its warm start)
+        if self.line is None:
+            return None
+        return self.line.get_state(), None if self._companion is None else self._companion.get_state()
 
     def set_physics_state(self, state):
         if state is not None:
-            self.line.set_state(state)
+            self.line.set_state(state[0])
+            if self._companion is not None:
+                self._companion.set_state(state[1])

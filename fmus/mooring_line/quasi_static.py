@@ -8,10 +8,11 @@ catenary (:mod:`.catenary`, compiled) with a fixed anchor, seabed and line;
 different line types, clumps and buoys at the joints). :func:`quasi_static_line` picks the one a
 :class:`.composition.LineComposition` needs.
 
-Both answer the same two questions every time step, the interface of the quasi-static
+Both answer the same questions every time step, the interface of the quasi-static
 MooringLine.fmu: ``solve_forces(fairlead_m) -> (LineForces, state)`` (the end forces and the
-minimum tension, and an immutable record of the solution) and ``node_positions(state, s_m)``
-(positions at unstretched arc lengths, computed only when asked for).
+minimum tension, and an immutable record of the solution), ``stiffness_N_m(state)`` (the 3x3
+fairlead stiffness dF/dx of that solution, the FMU's ``fairlead_k*`` interface Jacobian) and
+``node_positions(state, s_m)`` (positions at unstretched arc lengths, computed only when asked for).
 """
 from __future__ import annotations
 
@@ -22,7 +23,7 @@ import numpy as np
 
 from moorcosim.fmus.common.validation import InputError, check_finite, check_range
 
-from .catenary import CatenaryLine, CatenarySolution, Equilibrium
+from .catenary import CatenaryLine, CatenarySolution, Equilibrium, _in_plane
 from .composition import LineComposition
 from .line_type import LineType
 from .multi_catenary import MultiCatenaryLine, MultiCatenarySolution
@@ -104,6 +105,22 @@ class QuasiStaticLine:
         anchor_tension = math.hypot(eq.h_anchor, az)
         return LineForces(fx, fy, fz, math.hypot(eq.h, eq.v), ax, ay, az, anchor_tension, anchor_tension), eq
 
+    def stiffness_N_m(self, eq: Equilibrium) -> np.ndarray:
+        """The fairlead stiffness of ``eq`` (what :meth:`solve_forces` returns second), (3, 3), N/m,
+        earth frame: ``K[i, j] = d(fairlead force)_i / d(fairlead position)_j``, the derivative of the
+        force OF the line ON the fairlead (:class:`LineForces`' fairlead_f*) with respect to the
+        fairlead's position, the anchor fixed (a new array, row-major as MooringLine.fmu's
+        ``fairlead_k{r}{c}``).
+
+        Sign: a restoring spring, negative semi-definite and symmetric without seabed friction
+        (MoorPy's K is its negative). Equation (:mod:`.catenary`, implicit differentiation of the
+        closure): ``K = -P J^-1 P^T - (H / X) e_t e_t^T`` with P = [e_h, e_z] (3x2), J = d(X, Z)/d(H, V)
+        the catenary's flexibility, e_h the horizontal unit vector from anchor to fairlead and
+        e_t = e_z x e_h (a transverse motion turns the line's plane about the anchor); the slack and
+        vertical limits are :attr:`.catenary.CatenarySolution.stiffness_N_m`'s. The in-plane entries come
+        with the solution (:attr:`.catenary.Equilibrium.stiffness_terms`): a few microseconds, no solve."""
+        return _in_plane((eq.ex, eq.ey, 0.0), *eq.stiffness_terms)
+
     def segment_extremes(self, eq: Equilibrium) -> tuple[np.ndarray, np.ndarray]:
         """(largest tension (1,) N, least height above the seabed (1,) m) of the one segment
         (:mod:`.segments`): its tension is largest at the fairlead (as :meth:`solve_forces` says why),
@@ -163,6 +180,21 @@ class MultiSegmentQuasiStaticLine:
         (fx, fy, fz), (ax, ay, az) = sol.fairlead_force_N.tolist(), sol.anchor_force_N.tolist()
         return LineForces(fx, fy, fz, sol.fairlead_tension_N, ax, ay, az, sol.anchor_tension_N,
                           sol.min_tension_N), sol
+
+    def stiffness_N_m(self, sol: MultiCatenarySolution) -> np.ndarray:
+        """The fairlead stiffness of ``sol`` (what :meth:`solve_forces` returns second), (3, 3), N/m,
+        earth frame: ``K[i, j] = d(fairlead force)_i / d(fairlead position)_j``, the derivative of the
+        force OF the line ON the fairlead with respect to the fairlead's position, the anchor fixed,
+        the joints (clumps, buoys) in equilibrium (read-only; row-major as MooringLine.fmu's
+        ``fairlead_k{r}{c}``).
+
+        Sign: negative semi-definite and symmetric without seabed friction (MoorPy's K is its
+        negative, :attr:`.multi_catenary.MultiCatenarySolution.restoring_stiffness_N_m`). Equation
+        (:mod:`.multi_catenary`): ``K = -P J^-1 P^T - (H / X) e_t e_t^T``, P = [e_h, e_z], J = d(X, Z)/d(H, V)
+        the whole line's flexibility (a sum over its suspended pieces and grounded part),
+        e_t = e_z x e_h: :attr:`.multi_catenary.MultiCatenarySolution.stiffness_N_m`, computed with the
+        solution (no solve)."""
+        return sol.stiffness_N_m
 
     def node_positions(self, sol: MultiCatenarySolution, s_m: np.ndarray) -> np.ndarray:
         """Positions (n, 3), m, at unstretched arc lengths ``s_m`` (n,) from the anchor (m) of ``sol``."""

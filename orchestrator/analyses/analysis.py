@@ -34,6 +34,9 @@ Call order per macro step t_k -> t_{k+1} (groups, Gauss-Seidel): [hull or motion
   water_pressure[i]`` (the faces and tapers: for the spar its keel, i = 1), ``elevation[i] ->
   water_elevation[i]``, ``elevation_rate[i] -> water_elevation_rate[i]`` (each member's top strip: for
   the spar i = P) (the water at t_k at the hull's points of t_k).
+  With ``analysis.coupling = "interface_jacobian"`` (docs/coupling.md) also
+  ``line{j}.fairlead_k{r}{c} -> hull.fairlead{j}_k{r}{c}`` (value: each line's stiffness at x_k), so
+  the hull's stages take F_k + K_k (x - x_k) instead of the held F_k.
 * lines <- hull (or motion): dynamic lines ``fairlead{j}_{x,y,z} -> fairlead_{x,y,z}`` *previous*
   (x_k) and *secant* into ``fairlead_v{x,y,z}`` ((x_{k+1} - x_k) / h), so each line moves on the chord
   from x_k to x_{k+1} over the step; a quasi-static line is direct feedthrough, so it takes the
@@ -72,6 +75,7 @@ import numpy as np
 
 from moorcosim.fmus.hull.interface import COMPONENT_INPUTS, MOTIONS, water_points_used
 from moorcosim.fmus.mooring_line.interface import SEGMENT_FAMILIES
+from moorcosim.orchestrator.analyses.energy import PowerBondResidual
 from moorcosim.orchestrator.analyses.equilibrium import Equilibrium, hull_fmu_parameters, solve_equilibrium
 from moorcosim.orchestrator.cosim.hosts import FmpyHost, FmuStepError
 from moorcosim.orchestrator.cosim.master import Connection, Master, Playback
@@ -190,6 +194,10 @@ class Results:
     #: (n, 3) N and N m: the wind's force on the hull and its moment about the CG; None: no windage
     wind_force_N: np.ndarray | None = None
     wind_moment_Nm: np.ndarray | None = None
+    #: the fairlead power-bond residual of the run (:meth:`.energy.PowerBondResidual.summary`: scheme,
+    #: residual_J, line_work_J, exchanged_J, steps, creates_energy); None: not computed (no hull, or
+    #: another engine than the built-in master)
+    coupling_energy: dict | None = None
 
     def __post_init__(self):
         n = len(self.time_s)
@@ -250,7 +258,7 @@ def _indexed_plain(model_description, prefix: str, suffix: str) -> int:
 
 
 def connections(lines, strategy: Strategy, hull, line_nodes: int, components: int = 0,
-                wind_points: int = 0) -> list[Connection]:
+                wind_points: int = 0, coupling: str = "explicit") -> list[Connection]:
     """The connections of an analysis (module docstring); the motion source is "hull" or "motion".
 
     ``lines``: the line count n (lines 1..n), or the numbers of the lines in the run (a damaged
@@ -258,7 +266,9 @@ def connections(lines, strategy: Strategy, hull, line_nodes: int, components: in
     the :class:`moorcosim.fmus.hull.members.MembersHull` of Hull.fmu (its water points), or None
     without a hull; ``components``: a potential-flow hull's wave components (``component_*[i]``,
     waves -> hull, i = 1..components); ``wind_points``: the hull's wind points connected to the instance
-    ``wind`` (Wind.fmu), i = 1..wind_points, 0 without a Wind instance."""
+    ``wind`` (Wind.fmu), i = 1..wind_points, 0 without a Wind instance; ``coupling``
+    ``"interface_jacobian"``: each line's fairlead stiffness ``fairlead_k{r}{c}`` feeds the hull's
+    ``fairlead{j}_k{r}{c}`` too (docs/coupling.md)."""
     source = "hull" if strategy.hull else "motion"
     hull_points = hull.n_points if strategy.hull else 0
     out = []
@@ -269,6 +279,8 @@ def connections(lines, strategy: Strategy, hull, line_nodes: int, components: in
             out += [Connection(source, f"fairlead{j}_{a}", line, f"fairlead_{suffix}{a}", mode) for a in AXES]
         if strategy.hull:
             out += [Connection(line, f"fairlead_f{a}", "hull", f"fairlead{j}_f{a}") for a in AXES]
+            if coupling == "interface_jacobian":
+                out += [Connection(line, f"fairlead_k{r}{c}", "hull", f"fairlead{j}_k{r}{c}") for r in AXES for c in AXES]
         if strategy.line_mode == "dynamic":
             for i in range(1, line_nodes + 1):
                 m = hull_points + (j - 1) * line_nodes + i
@@ -392,6 +404,13 @@ def plan_analysis(system: System, case: str | Case, analysis: str, duration_s: f
         if hull_lines != n_lines:
             raise ValueError(f"Hull.fmu in {fmu_dir} has {hull_lines} fairleads; {system.source} has {n_lines} lines: "
                              f"rebuild it with `moorcosim build-fmus --hull-lines {n_lines}`")
+    if strategy.hull and system.analysis.coupling == "interface_jacobian":
+        line_md = read_model_description(str(fmu_dir / "MooringLine.fmu"))
+        for fmu, md, name in (("Hull.fmu", hull_md, "fairlead1_kxx"), ("MooringLine.fmu", line_md, "fairlead_kxx")):
+            if name not in {v.name for v in md.modelVariables}:
+                raise ValueError(f"{fmu} in {fmu_dir} has no interface-Jacobian variables ({name}), which "
+                                 f"analysis.coupling = 'interface_jacobian' of {system.source} needs: rebuild the FMUs "
+                                 f"with `moorcosim build-fmus --system {system.source}`")
     query_points = _indexed(read_model_description(str(fmu_dir / "Waves.fmu")), "query_x")
     needed = hull_points + n_lines * line_nodes
     if needed > query_points:
@@ -420,7 +439,8 @@ def plan_analysis(system: System, case: str | Case, analysis: str, duration_s: f
                              f"{c.sea.n_components}: rebuild it with `moorcosim build-fmus --system {system.source}`")
     return AnalysisPlan(analysis, c.name, strategy, equilibrium, tuple(instances),
                         tuple(connections([line.number for line in active], strategy, hull, line_nodes, components,
-                                          hull.n_wind_points if wind is not None else 0)),
+                                          hull.n_wind_points if wind is not None else 0,
+                                          system.analysis.coupling)),
                         groups, h, steps, None if strategy.hull else motion, tuple(c.removed_lines))
 
 
@@ -516,6 +536,15 @@ def run_plan(plan: AnalysisPlan, sims: dict, progress=None, sink=None) -> Result
                 ((i.name, i) for i in plan.instances if i.name in lines)}
     recorded = {name: list(LINE_OUTPUTS) + [f"{o}[{i}]" for o in SEGMENT_OUTPUTS for i in range(1, segments[name] + 1)]
                 for name in lines}
+    # the power bonds at the fairleads (:mod:`.energy`): the lines' force vectors (and stiffnesses), read
+    # with the exchange anyway
+    jacobian = strategy.hull and any(c.target_variable.endswith("_kxx") for c in plan.connections)
+    bond_outputs = [f"fairlead_f{a}" for a in AXES] + ([f"fairlead_k{r}{c}" for r in AXES for c in AXES]
+                                                       if jacobian else [])
+    bonds = PowerBondResidual(n_lines) if strategy.hull else None
+    if bonds is not None:
+        for name in lines:
+            recorded[name] += bond_outputs
     windage = strategy.hull and plan.hull_wind_points > 0
     if strategy.hull:
         recorded["hull"] = list(MOTION_NAMES) + [f"fairlead{j}_{a}" for j in range(1, n_lines + 1) for a in AXES]
@@ -533,6 +562,8 @@ def run_plan(plan: AnalysisPlan, sims: dict, progress=None, sink=None) -> Result
     most = max(segments.values(), default=0)
     segment_record = np.full((steps + 1, len(SEGMENT_OUTPUTS), n_lines, most), np.nan) if most else None
     n_out = len(LINE_OUTPUTS)
+    n_segment_values = {name: len(SEGMENT_OUTPUTS) * segments[name] for name in lines}
+    bond_forces, bond_stiffness = np.zeros((n_lines, 3)), np.zeros((n_lines, 3, 3))  # a removed line's stay 0
     full_sink = sink is not None and sink_takes_keywords(sink)
     wind_sink = windage and sink is not None and sink_takes_keywords(sink, WIND_KEYWORDS)
     recorded, stop_reason = 0, None
@@ -546,12 +577,18 @@ def run_plan(plan: AnalysisPlan, sims: dict, progress=None, sink=None) -> Result
                 values = master.recorded_values(name)
                 line_record[k, :, j] = values[:n_out]
                 if segments[name]:
-                    segment_record[k, :, j, :segments[name]] = np.reshape(values[n_out:], (len(SEGMENT_OUTPUTS), -1))
+                    segment_record[k, :, j, :segments[name]] = \
+                        np.reshape(values[n_out:n_out + n_segment_values[name]], (len(SEGMENT_OUTPUTS), -1))
+                if bonds is not None:
+                    bond_forces[j] = values[-len(bond_outputs):][:3]
+                    if jacobian:
+                        bond_stiffness[j] = values[-9:].reshape(3, 3)
             if strategy.hull:
                 values = master.recorded_values("hull")
                 hull_record[k] = values[:hull_record.shape[1]]
                 if windage:
                     wind_record[k] = values[hull_record.shape[1]:]
+                bonds.add(hull_record[k, 6:], bond_forces, bond_stiffness if jacobian else None)
             recorded = k + 1
             if sink is not None:
                 row, values = hull_record[k], line_record[k]
@@ -567,9 +604,12 @@ def run_plan(plan: AnalysisPlan, sims: dict, progress=None, sink=None) -> Result
         stop_reason = type(error).__name__ + (f": {error}" if str(error) else "")
     wall_s = dict(master.wall_s, total=time.perf_counter() - loop_start)
     completed = stop_reason is None
-    return record_results(plan, hull_record[:recorded], line_record[:recorded], completed, stop_reason, wall_s,
-                          startup_s, None if segment_record is None else segment_record[:recorded],
-                          None if wind_record is None else wind_record[:recorded])
+    results = record_results(plan, hull_record[:recorded], line_record[:recorded], completed, stop_reason, wall_s,
+                             startup_s, None if segment_record is None else segment_record[:recorded],
+                             None if wind_record is None else wind_record[:recorded])
+    if bonds is not None:
+        object.__setattr__(results, "coupling_energy", bonds.summary("interface_jacobian" if jacobian else "explicit"))
+    return results
 
 
 def _segment_count(instance, host) -> int:

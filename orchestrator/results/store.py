@@ -30,6 +30,11 @@ File ``<analysis>_<case>.h5`` (h5py), one per run:
   case removed, possibly empty);
 * group ``wall_time``: attributes ``total_s`` (wall-clock s of the time loop) and ``<simulator>_s``
   per simulator (s spent in its steps, reads and writes; :attr:`~moorcosim.orchestrator.cosim.master.Master.wall_s`);
+* group ``coupling_energy`` (runs of the built-in master with a hull): the fairlead power-bond
+  residual (:mod:`~moorcosim.orchestrator.analyses.energy`, docs/coupling.md): ``scheme``,
+  ``residual_J`` (the energy the coupling created, > 0, or destroyed), ``line_work_J`` (the net work
+  of the lines on the hull), ``exchanged_J``, ``steps``, ``creates_energy`` (bool: the flag) and
+  ``creates_energy_fraction``;
 * group ``startup_time``: attributes ``setup_s`` (the plan: equilibrium, parameters), ``load_s``
   (instantiate and initialise every FMU, with any kernel compile the machine's cache lacks) and
   ``initialize_s`` (the master's initial exchange), the wall-clock s before the time loop;
@@ -210,6 +215,8 @@ class StoredResults:
     segment_clearance_m: np.ndarray | None = None
     segment_anchor_end_tension_N: np.ndarray | None = None
     segment_fairlead_end_tension_N: np.ndarray | None = None
+    #: the file's ``coupling_energy`` group (the fairlead power-bond residual); None: not in the file
+    coupling_energy: dict | None = None
 
     def __post_init__(self):
         n = len(self.time_s)
@@ -447,6 +454,9 @@ def write_results_file(path, results, *, system_toml: str, system_path: str, ram
         timing.attrs.update({f"{name}_s": float(seconds) for name, seconds in getattr(results, "wall_s", {}).items()})
         startup = f.require_group("startup_time")
         startup.attrs.update({f"{name}_s": float(s) for name, s in getattr(results, "startup_s", {}).items()})
+        energy = getattr(results, "coupling_energy", None)
+        if energy:
+            f.create_group("coupling_energy").attrs.update(energy)
         for name, values in stats.items():
             q = g.create_group(name)
             q.attrs["unit"], q.attrs["description"] = described[name]
@@ -485,8 +495,9 @@ def read_results(path) -> StoredResults:
             stats["_note"] = _plain(f["statistics"].attrs["note"])
         seconds = {group: {k[:-2]: float(v) for k, v in f[group].attrs.items()} if group in f else {}
                    for group in ("wall_time", "startup_time")}
+        energy = {k: _plain(v) for k, v in f["coupling_energy"].attrs.items()} if "coupling_energy" in f else None
     return StoredResults(attrs["case"], attrs["analysis"], completed=bool(attrs["completed"]),
                          stopped_at_s=attrs.get("stopped_at_s"), ramp_s=float(attrs["ramp_s"]),
                          system_toml=attrs["system_toml"], attrs=attrs, units=units, statistics=stats,
-                         wall_s=seconds["wall_time"], startup_s=seconds["startup_time"],
+                         wall_s=seconds["wall_time"], startup_s=seconds["startup_time"], coupling_energy=energy,
                          removed_lines=tuple(np.atleast_1d(attrs.get("removed_lines", ())).tolist()), **arrays)

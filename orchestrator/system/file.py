@@ -22,7 +22,8 @@ A system file (the reference case is ``examples/jip_spar.toml``) has the tables
   of one value per line. ``[layout.seabed]`` ``stiffness_N_m2``, ``damping_N_s_m2`` (per unit
   line length), ``friction``;
 * ``[analysis]`` ``macro_step_s``, ``line_step_s``, ``duration_s`` (of the statistics, after the
-  ramp), ``ramp_s``, ``output_interval_s``, ``elements``, ``seed``;
+  ramp), ``ramp_s``, ``output_interval_s``, ``elements``, ``seed``, and optionally ``coupling``
+  (``"explicit"`` or ``"interface_jacobian"``, docs/coupling.md; default :data:`DEFAULT_COUPLING`);
 * ``[design]`` (optional): the load-case set of ``moorcosim design``, kept as read in
   :attr:`System.design` and checked by :mod:`moorcosim.orchestrator.design`;
 * ``[cases.<name>]`` (optional) ``description`` and ``sea`` / ``current`` / ``wind`` sub-tables whose keys
@@ -285,12 +286,18 @@ class Layout:
     seabed: Seabed
 
 
+#: the hull-line coupling schemes of ``[analysis] coupling`` (docs/coupling.md): the fairlead forces held
+#: over a macro step, or corrected in every hull stage by the lines' stiffnesses (interface Jacobians)
+COUPLINGS = ("explicit", "interface_jacobian")
+DEFAULT_COUPLING = "explicit"
+
+
 @dataclass(frozen=True)
 class Analysis:
     """Time settings: the master's macro (communication) step, the line's own step (a whole
     number of them per macro step), the ramp and the statistics duration after it (the run
     covers 0 <= t <= ramp_s + duration_s), the output interval, the finite elements per line and
-    the seed of the random sea."""
+    the seed of the random sea; the coupling scheme (:data:`COUPLINGS`, docs/coupling.md)."""
 
     macro_step_s: float
     line_step_s: float
@@ -299,6 +306,7 @@ class Analysis:
     output_interval_s: float
     elements: int
     seed: int
+    coupling: str = DEFAULT_COUPLING
 
     @property
     def end_time_s(self) -> float:
@@ -463,7 +471,8 @@ _LAYOUT_KEYS = ("line_type", "composition", "azimuths_deg", "group_azimuths_deg"
 _PATTERN_KEYS = ("line_type", "composition", "azimuths_deg", "group_azimuths_deg", "lines_per_group",
                  "group_spacing_deg", "fairlead_radius_m", "fairlead_z_m", "pretension_N", "anchor_radius_m")
 _SEABED_KEYS = ("stiffness_N_m2", "damping_N_s_m2", "friction")
-_ANALYSIS_KEYS = ("macro_step_s", "line_step_s", "duration_s", "ramp_s", "output_interval_s", "elements", "seed")
+_ANALYSIS_KEYS = ("macro_step_s", "line_step_s", "duration_s", "ramp_s", "output_interval_s", "elements", "seed",
+                  "coupling")
 _CASE_KEYS = ("description", "sea", "seas", "current", "wind", "steady_load", "remove_lines", "break_line", "break_time_s")
 _STEADY_LOAD_KEYS = ("force_N", "point_m")
 #: a case's RAFT wind keys (:class:`Wind`; ``heading_deg`` is also the load wind's)
@@ -830,6 +839,9 @@ class _Parser:
         output = self.real(t, "output_interval_s", p, **pos)
         elements = self.integer(t, "elements", p, low=1)
         seed = self.integer(t, "seed", p, low=0)
+        coupling = DEFAULT_COUPLING
+        if t is not None and "coupling" in t:
+            coupling = self.string(t, "coupling", p, choices=COUPLINGS)
         if macro is not None and line is not None and not _whole_multiple(macro, line):
             self.problem(f"analysis.macro_step_s = {t['macro_step_s']!r} is not a whole number of "
                          f"analysis.line_step_s = {t['line_step_s']!r}")
@@ -851,7 +863,7 @@ class _Parser:
             self.problem(f"analysis.output_interval_s = {t['output_interval_s']!r}: must be <= analysis.duration_s "
                          f"= {t['duration_s']!r} s")
             output = None
-        values = (macro, line, duration, ramp, output, elements, seed)
+        values = (macro, line, duration, ramp, output, elements, seed, coupling)
         if None in values:
             return None
         return Analysis(*values)
