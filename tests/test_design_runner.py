@@ -317,3 +317,36 @@ def test_one_coupled_run_stored_as_statistics_only(tmp_path):
     else:
         assert line1["estimator"].startswith("mean-upcrossing-peaks")
         assert float(line1["mpm"]) >= float(line1["max_of_maxima"])  # 3 hours hold more than 300 s
+
+
+@pytest.mark.slow
+def test_sigterm_stops_the_set_says_where_and_keeps_the_complete_runs(tmp_path):
+    """``kill PID`` of ``moorcosim design`` part-way: exit 143, a message naming SIGTERM and the output
+    folder, the complete runs on disk, no process left (opt-in: about a minute)."""
+    import subprocess
+    import sys
+
+    system_path, out = _system_file(tmp_path), tmp_path / "out"
+    run = subprocess.Popen([sys.executable, "-m", "moorcosim.orchestrator.cli", "design", str(system_path), "--out",
+                            str(out), "--workers", "1", "--only", "extremes"], start_new_session=True,
+                           stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    lines = []
+    try:
+        for line in run.stdout:       # the first run done: then stop it
+            lines.append(line)
+            if line.startswith("[1/"):
+                run.send_signal(signal.SIGTERM)
+                break
+        rest, _ = run.communicate(timeout=120)
+    finally:
+        if run.poll() is None:
+            os.killpg(run.pid, signal.SIGKILL)
+    text = "".join(lines) + rest
+    assert run.returncode == 143, text
+    assert "stopped by SIGTERM" in text and str(out) in text, text
+    assert list((out / "runs").glob("*.h5")), text
+    deadline, left = time.monotonic() + 20.0, ["?"]
+    while left and time.monotonic() < deadline:   # a worker may still be on its way out
+        left = subprocess.run(["pgrep", "-a", "-s", str(run.pid)], capture_output=True, text=True).stdout.splitlines()
+        time.sleep(0.5)
+    assert not left, f"processes left in the session: {left}"

@@ -19,6 +19,7 @@ resumes); 2 for bad input (cli.main's ValueError handler).
 from __future__ import annotations
 
 import math
+import signal
 import sys
 
 __all__ = ["add_parser", "design_command", "exit_code", "verdict_lines"]
@@ -36,13 +37,30 @@ def design_command(args) -> int:
     if importlib.util.find_spec("distributed") is None:
         raise ValueError("moorcosim design needs Dask (dask.distributed): pip install 'moorcosim[design]'")
     args.system = str(system_path(args.system))
+    # SIGTERM (a scheduler's kill, `kill PID`) stops the set as Ctrl-C does: the runs not complete are
+    # cancelled, the complete ones kept, and it says so (without this Python died silently)
+    terminated = []
+
+    def on_sigterm(signum, _frame):
+        terminated.append(signum)
+        raise KeyboardInterrupt
+
+    try:
+        previous = signal.signal(signal.SIGTERM, on_sigterm)
+    except ValueError:      # not the main thread
+        previous = None
     try:
         summary = run_design_set(args.system, args.out, workers=args.workers, scheduler=args.scheduler,
                                  duration_s=args.duration, quick=args.quick, store=args.store,
                                  thin_interval_s=args.thin_interval, retries=args.retries, only=args.only)
     except KeyboardInterrupt:
-        print("moorcosim design: stopped by Ctrl-C; the same command resumes", file=sys.stderr)
-        return 130
+        why = "SIGTERM" if terminated else "Ctrl-C"
+        print(f"moorcosim design: stopped by {why}; the complete runs in {args.out} are kept, the same command "
+              "resumes", file=sys.stderr)
+        return 143 if terminated else 130
+    finally:
+        if previous is not None:
+            signal.signal(signal.SIGTERM, previous)
     for path in summary.files:
         print(path)
     for line in verdict_lines(summary):

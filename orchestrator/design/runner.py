@@ -574,7 +574,8 @@ def _run_tasks(client, todo, text, system_path, out, store, thin_interval_s, ret
     except KeyboardInterrupt:
         for f in futures:
             f.cancel()
-        log("moorcosim design: stopped by Ctrl-C; complete runs are kept, the same command resumes")
+        log(f"moorcosim design: stopped (Ctrl-C or SIGTERM) after {done} of {total} runs; complete runs are kept, "
+            "the same command resumes")
         raise
     finally:
         if bar is not None:
