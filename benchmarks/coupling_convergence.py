@@ -5,10 +5,11 @@ Run by hand (the defaults: 14 min here, one process, 2026-12-22)::
     python benchmarks/coupling_convergence.py --out DIR [--steps 0.4,0.2,0.1,0.05,0.025]
         [--duration 3600] [--ramp 400] [--analyses quasi_static,decoupled,coupled]
         [--system examples/jip_spar.toml] [--case waves] [--markdown FILE.md]
-        [--noise-rel 1e-5] [--retry-failed]
+        [--noise-rel 1e-5] [--retry-failed] [--coupling explicit|interface_jacobian]
 
 For every analysis (:data:`~moorcosim.orchestrator.analyses.analysis.ANALYSES`) and every macro step
-h (the co-simulation communication step, which is also the hull's RK4 step), it runs the case
+h (the co-simulation communication step, which is also the hull's RK4 step), with the coupling scheme
+``--coupling`` (default: the file's ``analysis.coupling``, docs/coupling.md), it runs the case
 (default: ``waves`` of ``examples/jip_spar.toml``, the file's seed) for the ramp plus ``--duration``
 s. The other settings stay the file's, except where h forces a change:
 
@@ -53,7 +54,8 @@ Writes into ``--out DIR``:
   order_basis, error_percent (one row per run and statistic);
 * ``--markdown`` (default ``DIR/coupling_convergence.md``): a header (case, record, seed, bands,
   command, machine and time) and one table per analysis: the error in % of each h against the
-  limit, the limit and p, and each run's wall time.
+  limit, the limit and p, each run's fairlead power-bond residual as a fraction of the energy
+  exchanged (:mod:`~moorcosim.orchestrator.analyses.energy`) and its wall time.
 
 Both summary files are rewritten after every run from what ``DIR/runs/`` holds. Ctrl-C stops the
 running analysis; the runs already finished stay on disk, the summary files are written from them,
@@ -111,7 +113,7 @@ def whole_multiple(value_s: float, step_s: float) -> bool:
     return n >= 1 and abs(ratio - n) <= WHOLE_TOLERANCE * max(1.0, ratio)
 
 
-def system_for_step(system, h_s: float, ramp_s: float, duration_s: float):
+def system_for_step(system, h_s: float, ramp_s: float, duration_s: float, coupling: str | None = None):
     """``system`` with macro step ``h_s``, its line step and output interval fitted to it (module
     docstring), and the given ramp and duration (s); ValueError when h does not fit them."""
     a = system.analysis
@@ -123,7 +125,7 @@ def system_for_step(system, h_s: float, ramp_s: float, duration_s: float):
     if output_s > duration_s:
         raise ValueError(f"--duration = {duration_s:g} s is shorter than the output interval {output_s:g} s")
     analysis = replace(a, macro_step_s=h_s, line_step_s=line_step_s, output_interval_s=output_s, ramp_s=ramp_s,
-                       duration_s=duration_s)
+                       duration_s=duration_s, coupling=a.coupling if coupling is None else coupling)
     return replace(system, analysis=analysis)
 
 
@@ -132,7 +134,8 @@ def run_parameters(system, system_sha256: str, case: str, analysis: str) -> dict
     a = system.analysis
     return {"system_path": str(system.source), "system_sha256": system_sha256, "case": case, "analysis": analysis,
             "macro_step_s": a.macro_step_s, "line_step_s": a.line_step_s, "output_interval_s": a.output_interval_s,
-            "ramp_s": a.ramp_s, "duration_s": a.duration_s, "seed": a.seed, "elements": a.elements}
+            "ramp_s": a.ramp_s, "duration_s": a.duration_s, "seed": a.seed, "elements": a.elements,
+            **({} if a.coupling == "explicit" else {"coupling": a.coupling})}
 
 
 def run_name(analysis: str, h_s: float) -> str:
@@ -337,7 +340,8 @@ def one_run(system, case: str, analysis: str, fmu_dir: Path, parameters: dict, f
     if results is not None:
         loop_s = float(results.wall_s.get("total", math.nan))
         made = max(1, len(results.time_s) - 1)   # the steps made (fewer than planned when it stopped)
-        record.update(loop_s=loop_s, ms_per_step=1e3 * loop_s / made, startup_s=dict(results.startup_s))
+        record.update(loop_s=loop_s, ms_per_step=1e3 * loop_s / made, startup_s=dict(results.startup_s),
+                      coupling_energy=results.coupling_energy)
         if not results.completed:
             if str(results.stop_reason).startswith("KeyboardInterrupt"):
                 raise Interrupted
@@ -421,6 +425,14 @@ def _percent(value: float) -> str:
     return f"{value:+.2f}" if abs(value) >= 0.01 or value == 0.0 else f"{value:+.1e}"
 
 
+def _residual(record: dict | None) -> str:
+    """The run's fairlead power-bond residual as a fraction of the energy exchanged (docs/coupling.md), or -."""
+    energy = None if record is None else record.get("coupling_energy")
+    if not energy or not energy.get("exchanged_J"):
+        return "-"
+    return f"{energy['residual_J'] / energy['exchanged_J']:+.2e}"
+
+
 def _seconds(value_s: float) -> str:
     return f"{value_s:.1f}" if value_s < 10 else f"{value_s:.0f}"
 
@@ -477,7 +489,8 @@ def write_markdown(path: Path, rows: list[dict], records: dict, analyses, steps_
         f"`record_statistics` (orchestrator/results/statistics.py): LF band [{lf[0]:g}, {lf[1]:g}) rad/s, WF band "
         f"[{wf[0]:g}, {wf[1]:g}) rad/s, mean removed; std_total: all frequencies. Units: surge and heave m, "
         f"pitch deg, fairlead tensions kN. h is the co-simulation macro step and the hull's RK4 step; "
-        f"{context['line_steps']} ({a.elements} elements per line). A de-coupled run "
+        f"{context['line_steps']} ({a.elements} elements per line). Coupling scheme: `{context['coupling']}` "
+        f"(docs/coupling.md). A de-coupled run "
         f"imposes the quasi-static motion of the same h, so its motion rows are the quasi-static ones.", "",
         f"Each cell is the error in % of the statistic at that h against its Richardson limit (from the three "
         f"finest h with results; p = log((s_4h - s_2h) / (s_2h - s_h)) / log 2 when the differences are monotone, "
@@ -489,13 +502,15 @@ def write_markdown(path: Path, rows: list[dict], records: dict, analyses, steps_
         text += [f"## {analysis}", ""]
         head = "| statistic | unit | " + " | ".join(f"h = {h:g} s" for h in steps_s) + " | limit | p |"
         text += [head, "|---|---|" + "---:|" * len(steps_s) + "---:|---|"]
+        walls = [records.get((analysis, h)) for h in steps_s]
         for statistic in dict.fromkeys(r["statistic"] for r in mine):
             cells = {r["h_s"]: r for r in mine if r["statistic"] == statistic}
             first = next(iter(cells.values()))
             text.append(f"| {statistic} | {first['unit']} | "
                         + " | ".join(_percent(cells[h]["error_percent"]) if h in cells else "-" for h in steps_s)
                         + f" | {first['limit']:.5g} | {_order(first['order_p'], first['order_basis'])} |")
-        walls = [records.get((analysis, h)) for h in steps_s]
+        if analysis != "decoupled":
+            text.append("| coupling residual / exchanged | - | " + " | ".join(_residual(r) for r in walls) + " | | |")
         text.append("| wall time, s | s | " + " | ".join("-" if r is None else _seconds(r["wall_s"]) + (
             "" if r["status"] == "completed" else " (failed)") for r in walls) + " | | |")
         failed = [(h, r) for h, r in zip(steps_s, walls) if r is not None and r["status"] != "completed"]
@@ -524,6 +539,8 @@ def main(argv=None) -> int:
     parser.add_argument("--noise-rel", type=float, default=DEFAULT_NOISE_REL,
                         help="differences below this fraction of the value do not give an order (default 1e-5)")
     parser.add_argument("--retry-failed", action="store_true", help="run again the runs recorded as failed")
+    parser.add_argument("--coupling", choices=("explicit", "interface_jacobian"), default=None,
+                        help="the hull-line coupling scheme (default: the system file's analysis.coupling)")
     args = parser.parse_args(argv)
 
     from moorcosim.orchestrator.system.file import load_system
@@ -540,7 +557,7 @@ def main(argv=None) -> int:
     analyses = [a for a in ANALYSIS_ORDER if a in analyses]
     steps_s = sorted({float(h) for h in parse_list(args.steps, "steps")}, reverse=True)
     try:
-        systems = {h: system_for_step(base, h, ramp_s, args.duration) for h in steps_s}
+        systems = {h: system_for_step(base, h, ramp_s, args.duration, args.coupling) for h in steps_s}
     except ValueError as error:
         raise SystemExit(f"--steps: {error}") from None
 
@@ -555,6 +572,7 @@ def main(argv=None) -> int:
     label = system_path.resolve()
     label = label.relative_to(ROOT) if label.is_relative_to(ROOT) else label
     context = {"system": base, "system_label": str(label), "case": args.case, "ramp_s": ramp_s,
+               "coupling": systems[steps_s[0]].analysis.coupling,
                "duration_s": args.duration, "noise_rel": args.noise_rel,
                "line_steps": line_steps_text({h: s.analysis.line_step_s for h, s in systems.items()}),
                "command": shlex.join([Path(sys.executable).name, *sys.argv]) if argv is None

@@ -350,3 +350,17 @@ def test_sigterm_stops_the_set_says_where_and_keeps_the_complete_runs(tmp_path):
         left = subprocess.run(["pgrep", "-a", "-s", str(run.pid)], capture_output=True, text=True).stdout.splitlines()
         time.sleep(0.5)
     assert not left, f"processes left in the session: {left}"
+
+
+def test_a_change_of_the_physics_changes_every_runs_configuration_hash(monkeypatch):
+    """A set resumed after the FMUs' sources changed runs again (its complete runs were made by other
+    physics): the configuration hash holds the sources' version."""
+    from moorcosim.fmus.common import kernel_cache
+    from moorcosim.orchestrator.design.load_cases import design_runs, design_set
+    from moorcosim.orchestrator.system.file import load_system
+
+    run = design_runs(design_set(load_system(EXAMPLE)))[0]
+    text = EXAMPLE.read_text()
+    before = config_hash(text, run)
+    monkeypatch.setattr(kernel_cache, "version", lambda: "0123456789abcdef")
+    assert config_hash(text, run) != before

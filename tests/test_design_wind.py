@@ -15,6 +15,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from moorcosim.fmus.common import kernel_cache
 from moorcosim.orchestrator.analyses.equilibrium import solve_equilibrium
 from moorcosim.orchestrator.design import load_cases as lc
 from moorcosim.orchestrator.design.check import no_value_row, tension_row
@@ -69,7 +70,7 @@ def test_winds_enter_the_product_and_a_set_without_them_keeps_its_ids_and_hashes
     before = {"sea": {"hs_m": 13.1, "tp_s": 14.0, "gamma": 2.0}, "heading_deg": 0.0, "current_speed_m_s": 1.3,
               "current_heading_deg": 0.0, "condition": "intact", "removed_lines": [], "analysis": "quasi_static",
               "seed": 1, "duration_s": 600.0}
-    payload = json.dumps({"system_toml": "x", "run": before}, sort_keys=True)
+    payload = json.dumps({"system_toml": "x", "run": before, "fmus_version": kernel_cache.version()}, sort_keys=True)
     assert config_hash("x", run) == hashlib.sha256(payload.encode()).hexdigest()
 
     system, windy = _runs(SEMI_TAUT, BASE + 'winds = ["none", { speed_10m_m_s = 40.0 }, '

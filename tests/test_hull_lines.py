@@ -37,6 +37,8 @@ def fairlead_names(n: int, kind: str) -> list:
         return [f"fairlead{j}_{a}0" for j in range(1, n + 1) for a in "xyz"]
     if kind == "input":
         return [f"fairlead{j}_f{a}" for j in range(1, n + 1) for a in "xyz"]
+    if kind == "every input":   # the forces, then (last in the table) the interface-Jacobian stiffnesses
+        return fairlead_names(n, "input") + [f"fairlead{j}_k{r}{c}" for j in range(1, n + 1) for r in "xyz" for c in "xyz"]
     return [f"fairlead{j}_{q}{a}" for j in range(1, n + 1) for q in ("", "v") for a in "xyz"]
 
 
@@ -102,7 +104,7 @@ def _host(folder, parameters=None):
 
 def test_default_build_has_the_reference_fairleads_in_todays_order():
     table = hull_table()
-    for kind, causality in (("param", "parameter"), ("input", "input"), ("output", "output")):
+    for kind, causality in (("param", "parameter"), ("every input", "input"), ("output", "output")):
         names = [v.name for v in table.select(causality) if v.name.startswith("fairlead")]
         assert names == fairlead_names(4, kind)
     defaults = {v.name: v.default for v in table.variables}
@@ -118,7 +120,7 @@ def test_default_build_has_the_reference_fairleads_in_todays_order():
 def test_n_line_table_and_its_default_fairleads(n):
     table = hull_table(reference_members_hull(n_lines=n))
     defaults = {v.name: v.default for v in table.variables}
-    for kind, causality in (("param", "parameter"), ("input", "input"), ("output", "output")):
+    for kind, causality in (("param", "parameter"), ("every input", "input"), ("output", "output")):
         assert [v.name for v in table.select(causality) if v.name.startswith("fairlead")] == fairlead_names(n, kind)
     rest = np.array([[defaults[f"fairlead{j}_{a}0"] for a in "xyz"] for j in range(1, n + 1)])
     np.testing.assert_allclose(rest, documented_fairleads(n), atol=1e-12)

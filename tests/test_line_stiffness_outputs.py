@@ -18,6 +18,7 @@ import math
 
 import numpy as np
 import pytest
+from test_multi_catenary import _chain, _polyester   # MoorPy 1.3's chain and polyester, as there
 
 from moorcosim.fmus.common import reference_case as ref
 from moorcosim.fmus.mooring_line.composition import Joint, LineComposition, Segment
@@ -43,20 +44,6 @@ STEP_S = 0.1
 # 35 m (with heave), so that the anchor-fairlead azimuth is no longer along x
 REFERENCE_FAIRLEADS = [FAIRLEAD_1, FAIRLEAD_1 + [40.0, 0.0, 0.0], FAIRLEAD_1 + [-60.0, 0.0, 0.0],
                        FAIRLEAD_1 + [10.0, 35.0, -3.0]]
-
-
-def _chain(length, d=0.127):
-    """R4 studless chain (MoorPy 1.3's property library, as tests/test_multi_catenary.py)."""
-    return LineType(length_m=length, mass_per_length_kg_m=20.0e3 * d**2, ea_N=85.6e9 * d**2 - 3.93e7 * d**3,
-                    diameter_m=1.80 * d, bending_stiffness_N_m2=0.0, cd_normal=1.333, cd_tangential=0.639,
-                    ca_normal=1.0)
-
-
-def _polyester(length, d=0.21):
-    m = 679.0 * d**2
-    return LineType(length_m=length, mass_per_length_kg_m=m, ea_N=14.0 * 308e6 * d**2,
-                    diameter_m=math.sqrt(4.0 * m / (math.pi * 1380.0)), bending_stiffness_N_m2=0.0,
-                    cd_normal=2.021, cd_tangential=0.0, ca_normal=1.1)
 
 
 # tests/test_multi_catenary.py's two cases: semi-taut chain-polyester-chain with a 100 kN buoy at the

@@ -1,6 +1,7 @@
-"""The reference spar's results did not move when the hull became a hull of members (issue 21):
-a 1-hour coupled run of examples/jip_spar.toml, both cases, every statistic of every quantity
-within 0.1 % of the spar-only hull's (tests/data/reference_spar_1h: made with commit 630b2ad).
+"""The reference spar's results do not move unnoticed: a 1-hour coupled run of examples/jip_spar.toml,
+both cases, every statistic of every quantity within 0.1 % of tests/data/reference_spar_1h (first the
+spar-only hull's of commit 630b2ad, which the members hull reproduced, issue 21; made again when the
+coupling changed the results on purpose, issue 25: its README says what moved and why).
 
 Slow (two coupled runs of 400 s ramp + 1 h, about 3 min on 2 cores): `python -m pytest -m slow
 tests/test_reference_spar_unchanged.py`.
@@ -28,7 +29,7 @@ def _floor(row: dict) -> float:
 
 
 @pytest.mark.slow
-def test_one_coupled_hour_is_within_a_tenth_of_a_percent_of_the_spar_only_hull(tmp_path):
+def test_one_coupled_hour_is_within_a_tenth_of_a_percent_of_the_reference_file(tmp_path):
     subprocess.run([sys.executable, "-m", "moorcosim.orchestrator.cli", "run", "jip_spar", "--analysis", "coupled",
                     "--duration", "3600", "--workers", "1", "--out", str(tmp_path)], check=True, capture_output=True)
     reference, ours = _rows(REFERENCE), _rows(tmp_path / "statistics_all.csv")

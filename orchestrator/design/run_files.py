@@ -17,8 +17,13 @@ RUNS_FOLDER = "runs"
 
 
 def config_hash(system_toml: str, run: Run) -> str:
-    """SHA-256 (hex) of the system file's text and the run's parameters (:meth:`Run.parameters`)."""
-    payload = json.dumps({"system_toml": system_toml, "run": run.parameters()}, sort_keys=True)
+    """SHA-256 (hex) of the system file's text, the run's parameters (:meth:`Run.parameters`) and the
+    version of the FMUs' physics (:func:`~moorcosim.fmus.common.kernel_cache.version`, the hash of their
+    sources): a set resumed after the physics changed runs again instead of mixing old results in."""
+    from moorcosim.fmus.common.kernel_cache import version
+
+    payload = json.dumps({"system_toml": system_toml, "run": run.parameters(), "fmus_version": version()},
+                         sort_keys=True)
     return hashlib.sha256(payload.encode()).hexdigest()
 
 

@@ -289,7 +289,7 @@ class Layout:
 #: the hull-line coupling schemes of ``[analysis] coupling`` (docs/coupling.md): the fairlead forces held
 #: over a macro step, or corrected in every hull stage by the lines' stiffnesses (interface Jacobians)
 COUPLINGS = ("explicit", "interface_jacobian")
-DEFAULT_COUPLING = "explicit"
+DEFAULT_COUPLING = "interface_jacobian"
 
 
 @dataclass(frozen=True)
