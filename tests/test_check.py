@@ -28,11 +28,13 @@ def test_statics_of_the_semi_taut_example_agree_with_moorpy(tmp_path, capsys):
     assert all(r["verdict"] == "pass" for r in rows)
 
 
+@pytest.mark.slow
 def test_dynamics_of_the_semi_taut_example_agree_with_a_converged_moordyn():
     """Under a 5 m / 12 s surge of the fairleads (60 s after a 24 s ramp, still water), every
     line's mean fairlead tension within 1 % and its standard deviation within 10 % (or the floor)
     of MoorDyn running the exported MoorDyn file, converged (its change between its last two
-    resolutions at most half the tolerance)."""
+    resolutions at most half the tolerance). Opt-in (`pytest -m slow`, about a minute, the default
+    suite's longest test): the buoyed leg's converged-peer check below stays in the default suite."""
     system = load_system(ROOT / "examples" / "semi_taut_spar.toml")
     rows, notes = check.dynamic_rows(system, system.cases[0], duration_s=84.0)
     assert len(rows) == 16
