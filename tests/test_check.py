@@ -6,6 +6,8 @@ import csv
 import importlib.util
 from pathlib import Path
 
+import pytest
+
 from moorcosim.orchestrator.cli import main
 from moorcosim.orchestrator.peers import check
 from moorcosim.orchestrator.system.file import load_system
