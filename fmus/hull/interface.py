@@ -31,7 +31,8 @@ of an actual mooring as parameters.
 Water points. The hull outputs N earth-frame points (``water_point_*[i]``): member by member, one at
 each station, then its strip centres from A to B, laid over its wetted length for the surface
 elevation predicted for the time the waves will be evaluated at them: eta + n h d(eta)/dt from the
-latest elevation and elevation-rate inputs, the last step h (0 before the first step) and n =
+latest elevation input and the surface's rate (along the points' paths from the last elevation inputs,
+the elevation-rate input in the first steps: docs/coupling.md), the last step h (0 before the first step) and n =
 ``surface_lead_steps``: 1 when the master steps the waves after the hull with its new points
 (moorcosim's Gauss-Seidel master), 2 under a fixed-step Jacobi master (libcosim: the waves take the
 points one step later and are evaluated at the end of their own step; the points are then also laid
